@@ -1,0 +1,19 @@
+# core: vehicle model, solver, KPIs (mmm_core_model_sources) and setups
+# (mmm_core_setup_sources). Plain C11; libyaml only for the setup files.
+mmm_core_model_sources = files(
+)
+
+mmm_core_setup_sources = files(
+  'mmm-setup.c',
+)
+
+mmm_core_lib = static_library('mmm-core',
+  mmm_core_model_sources + mmm_core_setup_sources,
+  dependencies: [mmm_tir_dep, yaml_dep, m_dep],
+)
+
+mmm_core_dep = declare_dependency(
+  link_with: mmm_core_lib,
+  include_directories: include_directories('.'),
+  dependencies: [mmm_tir_dep, yaml_dep, m_dep],
+)

@@ -1,0 +1,20 @@
+mmm_config = configuration_data()
+mmm_config.set_quoted('MMM_VERSION', meson.project_version())
+mmm_config.set_quoted('MMM_INSTALLED_DATADIR', mmm_datadir)
+mmm_config.set_quoted('MMM_SOURCE_DATADIR', meson.project_source_root() / 'data')
+mmm_config.set_quoted('MMM_BUILD_ROOT', meson.project_build_root())
+configure_file(output: 'mmm-config.h', configuration: mmm_config)
+
+mmm_cli_sources = files(
+  'main-cli.c',
+  'mmm-data-path.c',
+  'cli/cli-tyre.c',
+  'cli/cli-bench.c',
+  'cli/cli-bench-tyre.c',
+)
+
+mmm_cli = executable('mmm-cli', mmm_cli_sources,
+  dependencies: [mmm_core_dep, mmm_tir_dep],
+  include_directories: include_directories('.', 'cli'),
+  install: true,
+)

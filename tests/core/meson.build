@@ -1,0 +1,13 @@
+# Tests of the vehicle model, solver and KPIs.
+mmm_core_model_tests = [
+]
+
+# Tests of setup files (YAML).
+mmm_core_setup_tests = [
+]
+
+foreach t : mmm_core_model_tests + mmm_core_setup_tests
+  test(t, executable('test-' + t, 'test-' + t + '.c',
+      dependencies: mmm_core_dep, include_directories: mmm_test_inc),
+    env: mmm_test_env, suite: 'unit')
+endforeach

@@ -1,0 +1,12 @@
+# Test suites: 'unit' (no display), 'golden' (CLI output against committed
+# expectations), 'gui' (the real window under Xvfb). Each area has its folder.
+mmm_test_inc = include_directories('.')
+mmm_test_env = environment()
+mmm_test_env.set('MMM_TIR_REFERENCE_DIR', reference_dir)
+mmm_test_env.set('MMM_SOURCE_ROOT', meson.project_source_root())
+mmm_test_env.set('MMM_DATADIR', meson.project_source_root() / 'data')
+mmm_test_env.set('MMM_CLI', mmm_cli.full_path())
+
+subdir('tir')
+subdir('core')
+subdir('cli')

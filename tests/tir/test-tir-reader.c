@@ -1,0 +1,3 @@
+#include "mmm-test.h"
+#include "mmm-tir.h"
+int main (void) { return mmm_test_finish (); }

@@ -1,0 +1,82 @@
+/* Steady-state Magic Formula 6.1 (Pacejka, "Tyre and Vehicle Dynamics", 3rd ed.,
+ * with the equation choices of MFeval 4.3 / TNO MF-Tyre 6.1.2.1; see
+ * ../shared/tir/MF61-NOTES.md).
+ *
+ * Axes are ISO-W (TYDEX W) as in the .tir file: x forward, y left, z up, Fz > 0.
+ * Positive slip angle (contact point sliding to the left) gives Fy < 0; positive
+ * inclination leans the wheel top to the right (-y).
+ *
+ * Pure functions over plain structs: no globals, no allocation, thread-safe. */
+#pragma once
+
+#include <stdbool.h>
+
+#include "mmm-tir.h"
+
+/* A tyre ready for evaluation: the file's parameters plus load- and
+ * speed-independent quantities computed once by mmm_mf61_prepare(). */
+typedef struct {
+  MmmTirParams params;
+  /* Derived constants (filled by mmm_mf61_prepare, read-only afterwards). */
+  double fz0_scaled_n;  /* Fz0' = FNOMIN * LFZO */
+  double r0_m;          /* UNLOADED_RADIUS */
+  double nompres_pa;    /* NOMPRES */
+  double lmux_star;     /* LMUX with LMUV = 0 speed decay applied (MFeval: LMUV = 0) */
+  double lmuy_star;
+  double lmux_prime;    /* LMU' with A_mu = 1 (MFeval/TNO) */
+  double lmuy_prime;
+} MmmMf61Tyre;
+
+typedef struct {
+  double fz_n;          /* vertical load, N; <= 0 gives zero forces */
+  double kappa;         /* longitudinal slip, - */
+  double alpha_rad;     /* slip angle, ISO-W */
+  double gamma_rad;     /* inclination, ISO-W */
+  double phit_per_m;    /* turn slip 1/m; must be 0 (turn slip is not modelled) */
+  double vx_mps;        /* longitudinal speed of the wheel centre, m/s */
+  double pressure_pa;   /* inflation pressure; <= 0 means the file's INFLPRES (or NOMPRES) */
+} MmmMf61Input;
+
+typedef struct {
+  bool use_limits; /* clamp inputs to the file's ranges as MF-Tool does (default off) */
+  bool mirror;     /* tyre fitted on the side opposite its TYRESIDE: alpha, gamma
+                      negated on input, Fy, Mx, Mz on output */
+} MmmMf61Options;
+
+/* Bits in MmmMf61Output.flags: the input was outside the file's range (evaluated
+ * as given when limits are off, clamped when they are on). */
+enum {
+  MMM_MF61_OUT_OF_RANGE_FZ = 1u << 0,
+  MMM_MF61_OUT_OF_RANGE_KAPPA = 1u << 1,
+  MMM_MF61_OUT_OF_RANGE_ALPHA = 1u << 2,
+  MMM_MF61_OUT_OF_RANGE_GAMMA = 1u << 3,
+  MMM_MF61_OUT_OF_RANGE_PRESSURE = 1u << 4,
+};
+
+typedef struct {
+  double fx_n, fy_n;           /* forces, N */
+  double mx_nm, my_nm, mz_nm;  /* moments, N m */
+  double trail_m;              /* pneumatic trail t */
+  double mzr_nm;               /* residual torque Mzr */
+  double mu_x, mu_y;           /* friction coefficients */
+  double kya_n_per_rad;        /* cornering stiffness K_y,alpha (negative in ISO-W, as MFeval) */
+  double kxk_n;                /* longitudinal slip stiffness K_x,kappa */
+  unsigned flags;              /* MMM_MF61_OUT_OF_RANGE_* */
+} MmmMf61Output;
+
+/* Forces and aligning moment only: what a cornering vehicle model needs. */
+typedef struct {
+  double fx_n, fy_n, mz_nm;
+  double my_nm;     /* rolling resistance moment (for drive balance) */
+  unsigned flags;
+} MmmMf61Forces;
+
+void mmm_mf61_prepare (MmmMf61Tyre *tyre, const MmmTirParams *params);
+
+/* Full steady-state evaluation, every output. */
+void mmm_mf61_eval (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
+                    const MmmMf61Options *options, MmmMf61Output *output);
+
+/* Fx, Fy, Mz, My only; exactly the values mmm_mf61_eval gives, computed faster. */
+void mmm_mf61_eval_forces (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
+                           const MmmMf61Options *options, MmmMf61Forces *forces);
