@@ -18,13 +18,25 @@
 typedef struct {
   MmmTirParams params;
   /* Derived constants (filled by mmm_mf61_prepare, read-only afterwards). */
-  double fz0_scaled_n;  /* Fz0' = FNOMIN * LFZO */
+  double fz0_scaled_n;  /* Fz0' = FNOMIN * LFZO (4.E1), N */
+  double inv_fz0_scaled; /* 1 / Fz0' (0 when Fz0' <= 0, so nothing divides by zero) */
+  double fnomin_n;      /* Fz0 = FNOMIN, unscaled: Mx, My and s use it (TNO, paper A48/A56) */
+  double inv_fnomin;
   double r0_m;          /* UNLOADED_RADIUS */
-  double nompres_pa;    /* NOMPRES */
+  double nompres_pa;    /* NOMPRES: dpi = (P - NOMPRES) / NOMPRES (4.E2b) */
+  double inv_nompres;
+  double default_pressure_pa; /* INFLPRES, or NOMPRES when INFLPRES is 0 */
+  double inv_longvl;    /* 1 / LONGVL for My's speed terms (0 when LONGVL <= 0) */
   double lmux_star;     /* LMUX with LMUV = 0 speed decay applied (MFeval: LMUV = 0) */
   double lmuy_star;
   double lmux_prime;    /* LMU' with A_mu = 1 (MFeval/TNO) */
   double lmuy_prime;
+  double cx;            /* shape factors PCX1 LCX (4.E11) and PCY1 LCY (4.E21) */
+  double cy;
+  double bt_scale;      /* LKY / LMUY* in Bt (paper A58) */
+  double br_scale;      /* QBZ9 LKY / LMUY* in Br (4.E45) */
+  bool pky5_zero;       /* Kya at zero camber is Kya without the (1 - PKY3|g|) factor */
+  bool mx_draft_paper;  /* both QSX1..11 and QSX12..14 non-zero: MFeval's draft-paper eq. 49 */
 } MmmMf61Tyre;
 
 typedef struct {
@@ -32,7 +44,8 @@ typedef struct {
   double kappa;         /* longitudinal slip, - */
   double alpha_rad;     /* slip angle, ISO-W */
   double gamma_rad;     /* inclination, ISO-W */
-  double phit_per_m;    /* turn slip 1/m; must be 0 (turn slip is not modelled) */
+  double phit_per_m;    /* turn slip 1/m; must be 0: turn slip is not modelled, a non-zero
+                           value is ignored and flagged MMM_MF61_TURN_SLIP_IGNORED */
   double vx_mps;        /* longitudinal speed of the wheel centre, m/s */
   double pressure_pa;   /* inflation pressure; <= 0 means the file's INFLPRES (or NOMPRES) */
 } MmmMf61Input;
@@ -51,6 +64,8 @@ enum {
   MMM_MF61_OUT_OF_RANGE_ALPHA = 1u << 2,
   MMM_MF61_OUT_OF_RANGE_GAMMA = 1u << 3,
   MMM_MF61_OUT_OF_RANGE_PRESSURE = 1u << 4,
+  /* phit was not 0: turn slip is not modelled and the input was ignored. */
+  MMM_MF61_TURN_SLIP_IGNORED = 1u << 5,
 };
 
 typedef struct {

@@ -341,7 +341,10 @@ mmm_tir_parser_assignment (MmmTirParser *parser, const char *line_start, MmmTirS
   int index = mmm_tir_find_key (key);
   if (index < 0)
     {
-      parser->params->n_unknown_keys++;
+      /* Quoted values are descriptive strings (PROPERTY_FILE_FORMAT, FUNCTION_NAME);
+       * an unquoted unknown key is a coefficient mmm does not use. */
+      if (!quoted)
+        parser->params->n_unknown_keys++;
       return MMM_OK;
     }
   if (parser->key_line[index])
