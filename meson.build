@@ -40,3 +40,4 @@ subdir('core')
 subdir('data')
 subdir('src')
 subdir('tests')
+

@@ -1,10 +1,24 @@
 # core: vehicle model, solver, KPIs (mmm_core_model_sources) and setups
 # (mmm_core_setup_sources). Plain C11; libyaml only for the setup files.
 mmm_core_model_sources = files(
+  'mmm-car-model.c',
+  'mmm-tyre-adapter.c',
+  'mmm-vehicle-model.c',
+  'mmm-solver.c',
+  'mmm-grid.c',
+  'mmm-steady-state.c',
+  'mmm-kpi-grid.c',
+  'mmm-kpi.c',
 )
 
 mmm_core_setup_sources = files(
   'mmm-setup.c',
+  'mmm-setup-yaml.c',
+  'mmm-setup-number.c',
+  'mmm-setup-reader.c',
+  'mmm-setup-load.c',
+  'mmm-setup-validate.c',
+  'mmm-setup-writer.c',
 )
 
 mmm_core_lib = static_library('mmm-core',

@@ -13,6 +13,7 @@ typedef struct {
 
 static const MmmCliCommand mmm_cli_commands[] = {
   { "tyre", mmm_cli_tyre_main, "tyre info|eval|curve FILE.tir ...  inspect and evaluate a .tir file" },
+  { "run", mmm_cli_run_main, "run SETUP.yaml [--speed-kph V] [--delta A:S:B] [--beta A:S:B] [--out DIR]  solve a diagram" },
   { "bench", mmm_cli_bench_main, "bench                          time the tyre model and solver" },
 };
 

@@ -1,3 +1,4 @@
+subdir('plot')
 mmm_config = configuration_data()
 mmm_config.set_quoted('MMM_VERSION', meson.project_version())
 mmm_config.set_quoted('MMM_INSTALLED_DATADIR', mmm_datadir)
@@ -9,8 +10,13 @@ mmm_cli_sources = files(
   'main-cli.c',
   'mmm-data-path.c',
   'cli/cli-tyre.c',
+  'cli/cli-csv.c',
   'cli/cli-bench.c',
   'cli/cli-bench-tyre.c',
+  'cli/cli-bench-solver.c',
+  'cli/cli-run.c',
+  'cli/cli-run-output.c',
+  'cli/cli-kpi-json.c',
 )
 
 mmm_cli = executable('mmm-cli', mmm_cli_sources,
@@ -18,3 +24,4 @@ mmm_cli = executable('mmm-cli', mmm_cli_sources,
   include_directories: include_directories('.', 'cli'),
   install: true,
 )
+

@@ -1,25 +1,533 @@
-/* Placeholder until the MF6.1 evaluation lands (issue 2). */
+/* Steady-state Magic Formula 6.1: forces and moments of a tyre from its .tir
+ * coefficients.
+ *
+ * Equation numbers are from Pacejka, "Tyre and Vehicle Dynamics" (3rd ed.),
+ * appendix 4 ("4.E25"), and from Besselink, Schmeitz and Pacejka, "An improved
+ * Magic Formula/Swift tyre model that can handle inflation pressure changes"
+ * (2010), appendix ("A58"). Where MFeval 4.3 (tuned against TNO MF-Tyre 6.1.2.1)
+ * departs from the book, MFeval is followed and the comment says "MFeval:";
+ * ../shared/tir/MF61-NOTES.md lists those places.
+ *
+ * Not modelled: turn slip (phit must be 0; MFeval's useMode x1), the alpha* /
+ * gamma* = tan/sin forms (useMode x1x, as TNO), transients, and the radii,
+ * contact patch and relaxation lengths (not needed for forces). */
 #include "mmm-mf61.h"
 
+#include <math.h>
 #include <string.h>
+
+#include "mmm-mf61-math.h"
+
+/* MFeval: one epsilon, 1e-6, guards every division (its documentation says 1e-4)
+ * and always takes the sign of the quantity it protects, with sign(0) = +1. */
+#define MMM_MF61_EPS 1e-6
+
+/* sign() with 0 taken as +1, for the epsilons (MFeval's signX(signX == 0) = 1).
+ * copysign() is branch-free; it differs only for -0, where every use is
+ * multiplied by a zero anyway. */
+static inline double
+mmm_mf61_sign1 (double x)
+{
+  return copysign (1.0, x);
+}
+
+/* MATLAB's sign(): -1, 0 or +1. MFeval uses it unguarded in alpha_eq (A54/A55),
+ * Dr (4.E47) and Ex (4.E14). Written with comparisons, not branches: the slip
+ * signs are random from one call to the next in a diagram sweep. */
+static inline double
+mmm_mf61_sign0 (double x)
+{
+  return (double) ((x > 0) - (x < 0));
+}
+
+/* The argument of the Magic Formula's outer atan: Bx - E (Bx - atan(Bx)).
+ * Many fits have no curvature factor (E = 0 at every load): one atan less. */
+static inline double
+mmm_mf61_curve_arg (double b, double e, double x)
+{
+  double bx = b * x;
+  if (e == 0)
+    return bx;
+  return bx - e * (bx - mmm_mf61_atan (bx));
+}
+
+/* sin(C atan(w)) and cos(C atan(w)), the Magic Formula's outer shape. Shape
+ * factors of exactly 1 or 2 are common in fits (RCX1, RCY1, PKY4 = 2) and have
+ * algebraic forms that need neither atan nor sin; the constant C makes the
+ * branch free to predict. */
+static inline double
+mmm_mf61_sin_c_atan (double c, double w)
+{
+  if (c == 1)
+    return w / sqrt (1 + w * w);
+  if (c == 2)
+    return 2 * w / (1 + w * w);
+  return mmm_mf61_sin (c * mmm_mf61_atan (w));
+}
+
+static inline double
+mmm_mf61_cos_c_atan (double c, double w)
+{
+  if (c == 1)
+    return 1 / sqrt (1 + w * w);
+  if (c == 2)
+    return (1 - w * w) / (1 + w * w);
+  return mmm_mf61_cos (c * mmm_mf61_atan (w));
+}
 
 void
 mmm_mf61_prepare (MmmMf61Tyre *tyre, const MmmTirParams *params)
 {
   memset (tyre, 0, sizeof *tyre);
   tyre->params = *params;
+  const MmmTirParams *p = &tyre->params;
+
+  tyre->fz0_scaled_n = p->FNOMIN * p->LFZO;
+  tyre->inv_fz0_scaled = tyre->fz0_scaled_n > 0 ? 1.0 / tyre->fz0_scaled_n : 0.0;
+  tyre->fnomin_n = p->FNOMIN;
+  tyre->inv_fnomin = p->FNOMIN > 0 ? 1.0 / p->FNOMIN : 0.0;
+  tyre->r0_m = p->UNLOADED_RADIUS;
+  tyre->nompres_pa = p->NOMPRES;
+  tyre->inv_nompres = p->NOMPRES > 0 ? 1.0 / p->NOMPRES : 0.0;
+  tyre->default_pressure_pa = p->INFLPRES > 0 ? p->INFLPRES : p->NOMPRES;
+  tyre->inv_longvl = p->LONGVL > 0 ? 1.0 / p->LONGVL : 0.0;
+
+  /* 4.E7 with MFeval's LMUV = 0: no decay of friction with slip speed, so the
+   * star factors are the file's. 4.E8 with A_mu = 1 (MFeval/TNO; the book
+   * suggests 10): LMU' = LMU*, kept in the book's form so a change of A_mu
+   * stays a one-line edit. */
+  const double a_mu = 1.0;
+  tyre->lmux_star = p->LMUX;
+  tyre->lmuy_star = p->LMUY;
+  tyre->lmux_prime = a_mu * tyre->lmux_star / (1 + (a_mu - 1) * tyre->lmux_star);
+  tyre->lmuy_prime = a_mu * tyre->lmuy_star / (1 + (a_mu - 1) * tyre->lmuy_star);
+
+  tyre->cx = p->PCX1 * p->LCX;
+  tyre->cy = p->PCY1 * p->LCY;
+  /* Bt and Br divide by LMUY*; a zero friction scale would make them infinite
+   * (and the force zero anyway), so treat 1/0 as 0 rather than poison Mz. */
+  double inv_lmuy_star = tyre->lmuy_star != 0 ? 1.0 / tyre->lmuy_star : 0.0;
+  tyre->bt_scale = p->LKY * inv_lmuy_star;
+  tyre->br_scale = p->QBZ9 * p->LKY * inv_lmuy_star;
+  /* The pressure factor of My for the default pressure, which most calls use */
+  tyre->my_pressure_default = pow (tyre->default_pressure_pa * tyre->inv_nompres, p->QSY8);
+}
+
+/* The operating point as the equations see it, after options and limits. */
+typedef struct {
+  double fz;      /* load for the forces: clamped to FZMAX with limits on */
+  double fz_mz;   /* load in Dt and Dr: at least FZMIN with limits on (MFeval Fz_lowLimit) */
+  double fz_u;    /* load as given (MFeval uFz): My uses it even with limits on */
+  double kappa;   /* slip for the forces: low-speed reduced and clamped with limits on */
+  double kappa_u; /* slip as given: My's low-speed blend uses it */
+  double alpha;
+  double gamma;
+  double p;       /* inflation pressure, Pa */
+  double vx;
+  double smooth;  /* low-speed reduction of the shifts (1 = none) */
+  bool limits;
+  double dfz;     /* 4.E2a */
+  double dpi;     /* 4.E2b */
+} MmmMf61Point;
+
+/* The parts of 4.E22-E30 that depend on load and pressure but not on camber,
+ * computed once for the two lateral evaluations (real camber and zero camber). */
+typedef struct {
+  double kya_scale;   /* PKY1 Fz0' (1 + PPY1 dpi) LKY */
+  double kya_load;    /* (Fz/Fz0') / (1 + PPY2 dpi), the argument of atan / (PKY2 + PKY5 g^2) */
+  double kyg0;        /* 4.E30 */
+  double shy0;        /* (PHY1 + PHY2 dfz) LHY */
+  double svy0;        /* Fz (PVY1 + PVY2 dfz) LVY LMUY' */
+  double svyg_per_g;  /* 4.E28 divided by gamma */
+  double muy0;        /* 4.E23 without the camber factor */
+  double ey0;         /* (PEY1 + PEY2 dfz) LEY */
+} MmmMf61LateralLoad;
+
+/* What pure lateral slip at one camber produces. */
+typedef struct {
+  double fy0, muy, kya, shy, svy, by;
+} MmmMf61Lateral;
+
+static void
+mmm_mf61_lateral_load (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, MmmMf61LateralLoad *l)
+{
+  const MmmTirParams *p = &tyre->params;
+  double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi;
+  l->kya_scale = p->PKY1 * tyre->fz0_scaled_n * (1 + p->PPY1 * dpi) * p->LKY;
+  l->kya_load = fz * tyre->inv_fz0_scaled / (1 + p->PPY2 * dpi);
+  /* 4.E30, MFeval: (1 + PPY5 dpi) */
+  l->kyg0 = fz * (p->PKY6 + p->PKY7 * dfz) * (1 + p->PPY5 * dpi) * p->LKYC;
+  l->shy0 = (p->PHY1 + p->PHY2 * dfz) * p->LHY;
+  l->svy0 = fz * (p->PVY1 + p->PVY2 * dfz) * p->LVY * tyre->lmuy_prime;
+  l->svyg_per_g = fz * (p->PVY3 + p->PVY4 * dfz) * p->LKYC * tyre->lmuy_prime;
+  l->muy0 = (p->PDY1 + p->PDY2 * dfz) * (1 + p->PPY3 * dpi + p->PPY4 * dpi * dpi) * tyre->lmuy_star;
+  l->ey0 = (p->PEY1 + p->PEY2 * dfz) * p->LEY;
+}
+
+/* sin(PKY4 atan(...)) in 4.E25: the load dependence of the cornering stiffness. */
+static double
+mmm_mf61_kya_shape (const MmmMf61Tyre *tyre, const MmmMf61LateralLoad *l, double gamma)
+{
+  const MmmTirParams *p = &tyre->params;
+  double x = l->kya_load / (p->PKY2 + p->PKY5 * gamma * gamma);
+  return mmm_mf61_sin_c_atan (p->PKY4, x);
+}
+
+/* Pure lateral force Fy0 (4.E19-E29) at camber gamma. MFeval: gamma* = gamma and
+ * alpha* = alpha (TNO does not use sin and tan). */
+static void
+mmm_mf61_lateral (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, const MmmMf61LateralLoad *l,
+                  double gamma, double kya_shape, MmmMf61Lateral *r)
+{
+  const MmmTirParams *p = &tyre->params;
+  double g2 = gamma * gamma;
+  double kya = l->kya_scale * (1 - p->PKY3 * fabs (gamma)) * kya_shape; /* 4.E25 */
+  double svyg = l->svyg_per_g * gamma;                                 /* 4.E28 */
+  double shy = l->shy0 + (l->kyg0 * gamma - svyg) / (kya + MMM_MF61_EPS * mmm_mf61_sign1 (kya)); /* 4.E27 */
+  double svy = l->svy0 + svyg; /* 4.E29 */
+  shy *= pt->smooth;
+  svy *= pt->smooth;
+
+  double alphay = pt->alpha + shy;                  /* 4.E20 */
+  double muy = l->muy0 * (1 - p->PDY3 * g2);        /* 4.E23 */
+  double dy = muy * pt->fz;                         /* 4.E22 */
+  /* 4.E24, MFeval: sign(alpha_y) with sign(0) = +1 */
+  double ey = l->ey0 * (1 + p->PEY5 * g2 - (p->PEY3 + p->PEY4 * gamma) * mmm_mf61_sign1 (alphay));
+  if (pt->limits && ey > 1)
+    ey = 1;
+  /* 4.E26: epsilon with the sign of Dy keeps By finite (and 0) when Dy is 0 */
+  double by = kya / (tyre->cy * dy + MMM_MF61_EPS * mmm_mf61_sign1 (dy));
+
+  r->fy0 = dy * mmm_mf61_sin_c_atan (tyre->cy, mmm_mf61_curve_arg (by, ey, alphay)) + svy; /* 4.E19 */
+  r->muy = muy;
+  r->kya = kya;
+  r->shy = shy;
+  r->svy = svy;
+  r->by = by;
+}
+
+/* Applies the options and, with limits on, MFeval's useMode 1xx input handling:
+ * the low-speed reductions below VXLOW, then saturation to the file's ranges.
+ * Returns the range flags of the input as given (after mirroring, so in the
+ * tyre's own frame, where the file's ranges apply). */
+static unsigned
+mmm_mf61_point_init (const MmmMf61Tyre *tyre, const MmmMf61Input *in, bool limits, bool mirror,
+                     MmmMf61Point *pt)
+{
+  const MmmTirParams *p = &tyre->params;
+  double fz = in->fz_n, kappa = in->kappa, vx = in->vx_mps;
+  double alpha = mirror ? -in->alpha_rad : in->alpha_rad;
+  double gamma = mirror ? -in->gamma_rad : in->gamma_rad;
+  double pres = in->pressure_pa > 0 ? in->pressure_pa : tyre->default_pressure_pa;
+
+  unsigned flags = 0;
+  if (fz > 0 && (fz < p->FZMIN || fz > p->FZMAX))
+    flags |= MMM_MF61_OUT_OF_RANGE_FZ;
+  if (kappa < p->KPUMIN || kappa > p->KPUMAX)
+    flags |= MMM_MF61_OUT_OF_RANGE_KAPPA;
+  if (alpha < p->ALPMIN || alpha > p->ALPMAX)
+    flags |= MMM_MF61_OUT_OF_RANGE_ALPHA;
+  if (gamma < p->CAMMIN || gamma > p->CAMMAX)
+    flags |= MMM_MF61_OUT_OF_RANGE_GAMMA;
+  if (pres < p->PRESMIN || pres > p->PRESMAX)
+    flags |= MMM_MF61_OUT_OF_RANGE_PRESSURE;
+  if (in->phit_per_m != 0)
+    flags |= MMM_MF61_TURN_SLIP_IGNORED;
+
+  pt->fz_u = fz;
+  pt->kappa_u = kappa;
+  pt->vx = vx;
+  pt->smooth = 1.0;
+  pt->limits = limits;
+  double fz_mz = fz;
+  if (limits)
+    {
+      double vxlow = p->VXLOW;
+      if (vxlow > 0 && fabs (vx) <= vxlow)
+        {
+          /* MFeval low-speed mode: shifts fade out with a cosine, kappa linearly */
+          pt->smooth = 1 - 0.5 * (1 + cos (M_PI * vx / vxlow));
+          kappa *= fabs (vx / vxlow);
+        }
+      if (vxlow > 0 && fabs (vx) < vxlow)
+        {
+          /* MFeval: alpha fades linearly when |Vx| + |Vsy| < VXLOW */
+          double speed = fabs (vx) + fabs (tan (alpha) * vx);
+          if (speed < vxlow)
+            alpha *= speed / vxlow;
+        }
+      alpha = fmin (fmax (alpha, p->ALPMIN), p->ALPMAX);
+      gamma = fmin (fmax (gamma, p->CAMMIN), p->CAMMAX);
+      fz = fmin (fz, p->FZMAX);
+      fz_mz = fmax (fz, p->FZMIN);
+      pres = fmin (fmax (pres, p->PRESMIN), p->PRESMAX);
+      kappa = fmin (fmax (kappa, p->KPUMIN), p->KPUMAX);
+    }
+  pt->fz = fz;
+  pt->fz_mz = fz_mz;
+  pt->kappa = kappa;
+  pt->alpha = alpha;
+  pt->gamma = gamma;
+  pt->p = pres;
+  pt->dfz = (fz - tyre->fz0_scaled_n) * tyre->inv_fz0_scaled; /* 4.E2a */
+  pt->dpi = (pres - tyre->nompres_pa) * tyre->inv_nompres;    /* 4.E2b */
+  return flags;
+}
+
+/* Overturning moment Mx: the TNO equation manual's form of 4.E69, which adds
+ * QSX12-14. MFeval switches to the draft paper's eq. 49 when both QSX1-11 and
+ * QSX12-14 are non-zero; expanded, eq. 49 is this same expression, so one form
+ * serves both cases. */
+static double
+mmm_mf61_mx (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, double fy)
+{
+  const MmmTirParams *p = &tyre->params;
+  double fz = pt->fz, gamma = pt->gamma;
+  /* MFeval: below FZMIN the load is reduced as Fz (Fz/FZMIN)^2, in every mode */
+  if (fz < p->FZMIN)
+    fz = fz * (fz / p->FZMIN) * (fz / p->FZMIN);
+  double fzn = fz * tyre->inv_fnomin, fyn = fy * tyre->inv_fnomin;
+  double r0 = tyre->r0_m;
+  double shape = p->QSX1 * p->LVMX - p->QSX2 * gamma * (1 + p->PPMX1 * pt->dpi) + p->QSX3 * fyn;
+  if (p->QSX4 != 0)
+    shape += p->QSX4 * mmm_mf61_cos (p->QSX5 * mmm_mf61_atan ((p->QSX6 * fzn) * (p->QSX6 * fzn)))
+             * mmm_mf61_sin (p->QSX7 * gamma + p->QSX8 * mmm_mf61_atan (p->QSX9 * fyn));
+  if (p->QSX10 != 0)
+    shape += p->QSX10 * mmm_mf61_atan (p->QSX11 * fzn) * gamma;
+  return r0 * fz * p->LMX * shape
+         + r0 * p->LMX * (fy * (p->QSX13 + p->QSX14 * fabs (gamma)) - fz * p->QSX12 * gamma * fabs (gamma));
+}
+
+/* Rolling resistance moment My: paper A48 (MFeval: the book's 4.E70 has the
+ * wrong sign for ISO and Fz where Fz0 belongs), with MFeval's empirical
+ * low-load and low-speed handling. */
+static double
+mmm_mf61_my (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, double fx)
+{
+  const MmmTirParams *p = &tyre->params;
+  double vx = pt->vx;
+  if (vx == 0)
+    return 0; /* MFeval: zero speed, zero moment */
+  double fz = pt->fz_u;
+  if (fz < p->FZMIN)
+    fz = fz * (fz / p->FZMIN); /* MFeval: low-load reduction */
+  double fzn = fz * tyre->inv_fnomin;
+  double vn = vx * tyre->inv_longvl;
+  double vn2 = vn * vn;
+  double g2 = pt->gamma * pt->gamma;
+  /* (Fz/Fz0)^QSY7 (p/p0)^QSY8; the pressure factor is precomputed for the
+   * default pressure */
+  double pressure_factor = pt->p == tyre->default_pressure_pa
+                               ? tyre->my_pressure_default
+                               : pow (pt->p * tyre->inv_nompres, p->QSY8);
+  double powers = (p->QSY7 != 0 ? exp (p->QSY7 * log (fzn)) : 1.0) * pressure_factor;
+  double my = -tyre->r0_m * tyre->fnomin_n * p->LMY
+              * (p->QSY1 + p->QSY2 * fx * tyre->inv_fnomin + p->QSY3 * fabs (vn) + p->QSY4 * vn2 * vn2
+                 + (p->QSY5 + p->QSY6 * fzn) * g2)
+              * powers;
+  if (vx < 0)
+    my = -my;
+  /* MFeval: near kappa = -1 (wheel spinning backwards relative to the road) My
+   * is blended through zero with sin(), and flips sign beyond. */
+  double high = p->VXLOW / fabs (vx) - 1;
+  double low = -1 - p->VXLOW - high;
+  double kappa = pt->kappa_u;
+  if (kappa >= low && kappa <= high)
+    my *= sin (M_PI_2 * (kappa + 1) / (high + 1));
+  else if (kappa < low)
+    my = -my;
+  return my;
+}
+
+/* Everything at once; want_mx = false skips the overturning moment, which the
+ * vehicle model does not need. One function for both entry points, so their
+ * shared outputs are bit-identical. */
+static void
+mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
+                    const MmmMf61Options *options, bool want_mx, MmmMf61Output *out)
+{
+  const MmmTirParams *p = &tyre->params;
+  bool limits = options != NULL && options->use_limits;
+  bool mirror = options != NULL && options->mirror;
+  MmmMf61Point pt;
+  unsigned flags = mmm_mf61_point_init (tyre, input, limits, mirror, &pt);
+
+  memset (out, 0, sizeof *out);
+  out->flags = flags;
+  /* MFeval sets Fz < 0 to 0 and every output is then 0; returning here also keeps
+   * 0/0 out of By, Bx and the trail. NaN loads fall through and stay NaN. */
+  if (pt.fz <= 0)
+    return;
+
+  double fz = pt.fz, dfz = pt.dfz, dpi = pt.dpi;
+  double alpha = pt.alpha, gamma = pt.gamma, kappa = pt.kappa, vx = pt.vx;
+  double g2 = gamma * gamma;
+
+  /* Velocities: 4.E5, 2.12 (ISO: no minus sign), 4.E6 and 4.E6a. cos(alpha') is
+   * Vcx / (Vc + eps); MFeval: eps = 1e-6 (0.1 m/s as Pacejka suggests would move
+   * Mz by ~0.6 %). sec_alpha = sqrt(1 + tan^2) also gives cos(alpha) for Dr. */
+  double tan_alpha = mmm_mf61_tan (alpha);
+  double sec_alpha = sqrt (1 + tan_alpha * tan_alpha);
+  double vc = fabs (vx) * sec_alpha;
+  double cos_alpha_prime = vx / (vc + MMM_MF61_EPS);
+  double cos_alpha = fabs (alpha) < M_PI_2 ? 1 / sec_alpha : cos (alpha);
+
+  /* Pure longitudinal force Fx0, 4.E9-E18 */
+  double mux = (p->PDX1 + p->PDX2 * dfz) * (1 + p->PPX3 * dpi + p->PPX4 * dpi * dpi)
+               * (1 - p->PDX3 * g2) * tyre->lmux_star; /* 4.E13 */
+  double dx = mux * fz;                               /* 4.E12 */
+  double kxk = fz * (p->PKX1 + p->PKX2 * dfz) * (p->PKX3 != 0 ? exp (p->PKX3 * dfz) : 1.0)
+               * (1 + p->PPX1 * dpi + p->PPX2 * dpi * dpi) * p->LKX; /* 4.E15 */
+  double bx = kxk / (tyre->cx * dx + MMM_MF61_EPS * mmm_mf61_sign1 (dx)); /* 4.E16 */
+  double shx = (p->PHX1 + p->PHX2 * dfz) * p->LHX * pt.smooth;             /* 4.E17 */
+  double svx = fz * (p->PVX1 + p->PVX2 * dfz) * p->LVX * tyre->lmux_prime * pt.smooth; /* 4.E18 */
+  double kappax = kappa + shx;                                             /* 4.E10 */
+  double ex = (p->PEX1 + p->PEX2 * dfz + p->PEX3 * dfz * dfz)
+              * (1 - p->PEX4 * mmm_mf61_sign0 (kappax)) * p->LEX; /* 4.E14 */
+  if (limits && ex > 1)
+    ex = 1;
+  double fx0 = dx * mmm_mf61_sin_c_atan (tyre->cx, mmm_mf61_curve_arg (bx, ex, kappax)) + svx; /* 4.E9 */
+  if (vx < 0)
+    fx0 = -fx0; /* MFeval: driving backwards */
+
+  /* Pure lateral force Fy0, and again at zero camber for Mz (MFeval: Fy' of
+   * 4.E74 is built on Fy0(gamma = 0, phit = 0)). */
+  MmmMf61LateralLoad load;
+  MmmMf61Lateral lat, lat0;
+  mmm_mf61_lateral_load (tyre, &pt, &load);
+  double shape0 = mmm_mf61_kya_shape (tyre, &load, 0.0);
+  double shape = p->PKY5 == 0 || gamma == 0 ? shape0 : mmm_mf61_kya_shape (tyre, &load, gamma);
+  mmm_mf61_lateral (tyre, &pt, &load, gamma, shape, &lat);
+  if (gamma == 0)
+    lat0 = lat;
+  else
+    mmm_mf61_lateral (tyre, &pt, &load, 0.0, shape0, &lat0);
+
+  /* Combined Fx, 4.E50-E57 */
+  double exa = p->REX1 + p->REX2 * dfz; /* 4.E56 */
+  if (limits && exa > 1)
+    exa = 1;
+  double shxa = p->RHX1; /* 4.E57 */
+  /* 4.E54, cos(atan(x)) = 1/sqrt(1 + x^2) */
+  double bxa = (p->RBX1 + p->RBX3 * g2) * p->LXAL
+               / sqrt (1 + (p->RBX2 * kappa) * (p->RBX2 * kappa));
+  double gxa = mmm_mf61_cos_c_atan (p->RCX1, mmm_mf61_curve_arg (bxa, exa, alpha + shxa)); /* 4.E51, 4.E53 */
+  if (shxa != 0)
+    gxa /= mmm_mf61_cos_c_atan (p->RCX1, mmm_mf61_curve_arg (bxa, exa, shxa)); /* 4.E52 */
+  double fx = gxa * fx0;                                               /* 4.E50 */
+
+  /* Combined Fy, 4.E58-E67. At kappa = 0, Gyk is exactly 1 and SVyk exactly 0. */
+  double gyk = 1.0, svyk = 0.0;
+  if (kappa != 0)
+    {
+      double shyk = p->RHY1 + p->RHY2 * dfz; /* 4.E65 */
+      double eyk = p->REY1 + p->REY2 * dfz;  /* 4.E64 */
+      if (limits && eyk > 1)
+        eyk = 1;
+      double byk_arg = p->RBY2 * (alpha - p->RBY3);
+      double byk = (p->RBY1 + p->RBY4 * g2) * p->LYKA / sqrt (1 + byk_arg * byk_arg); /* 4.E62 */
+      gyk = mmm_mf61_cos_c_atan (p->RCY1, mmm_mf61_curve_arg (byk, eyk, kappa + shyk)); /* 4.E59, 4.E61 */
+      if (shyk != 0)
+        gyk /= mmm_mf61_cos_c_atan (p->RCY1, mmm_mf61_curve_arg (byk, eyk, shyk)); /* 4.E60 */
+      double dvyk_factor = p->RVY1 + p->RVY2 * dfz + p->RVY3 * gamma;
+      if (dvyk_factor != 0)
+        {
+          double dvyk = lat.muy * fz * dvyk_factor
+                        / sqrt (1 + (p->RVY4 * alpha) * (p->RVY4 * alpha)); /* 4.E67 */
+          svyk = dvyk * mmm_mf61_sin_c_atan (p->RVY5, p->RVY6 * kappa) * p->LVYKA
+                 * pt.smooth; /* 4.E66 */
+        }
+    }
+  double fy = gyk * lat.fy0 + svyk; /* 4.E58 */
+
+  /* Aligning moment: trail and residual torque (4.E31-E47), combined (4.E71-E78) */
+  double kya_prime = lat.kya + MMM_MF61_EPS * mmm_mf61_sign1 (lat.kya); /* 4.E39 */
+  double alphar = alpha + lat.shy + lat.svy / kya_prime;                /* 4.E37, 4.E38 */
+  double alphat = alpha + p->QHZ1 + p->QHZ2 * dfz + (p->QHZ3 + p->QHZ4 * dfz) * gamma; /* 4.E34-35 */
+  /* A60: MFeval uses the paper's (1 + QDZ3 gamma + QDZ4 gamma^2), not |gamma| */
+  double dt = (p->QDZ1 + p->QDZ2 * dfz) * (1 - p->PPZ1 * dpi) * (1 + p->QDZ3 * gamma + p->QDZ4 * g2)
+              * pt.fz_mz * (tyre->r0_m * tyre->inv_fz0_scaled) * p->LTR;
+  /* A58: the book's QBZ6 does not exist in MF6.1 files */
+  double bt = (p->QBZ1 + p->QBZ2 * dfz + p->QBZ3 * dfz * dfz) * (1 + p->QBZ4 * gamma + p->QBZ5 * fabs (gamma))
+              * tyre->bt_scale;
+  double ct = p->QCZ1; /* 4.E41 */
+  /* 4.E44 with 2/pi (ports that write pi/2 here are wrong) */
+  double et_sign = p->QEZ4 + p->QEZ5 * gamma;
+  double et = (p->QEZ1 + p->QEZ2 * dfz + p->QEZ3 * dfz * dfz)
+              * (et_sign != 0 ? 1 + et_sign * M_2_PI * mmm_mf61_atan (bt * ct * alphat) : 1.0);
+  if (limits && et > 1)
+    et = 1;
+  /* 4.E47: one cos(alpha), and sign(Vx) = 0 at standstill as in MFeval */
+  double dr = pt.fz_mz * tyre->r0_m
+              * ((p->QDZ6 + p->QDZ7 * dfz) * p->LRES
+                 + ((p->QDZ8 + p->QDZ9 * dfz) * (1 + p->PPZ2 * dpi) + (p->QDZ10 + p->QDZ11 * dfz) * fabs (gamma))
+                       * gamma * p->LKZC)
+              * tyre->lmuy_star * mmm_mf61_sign0 (vx) * cos_alpha;
+  double br = tyre->br_scale + p->QBZ10 * lat.by * tyre->cy; /* 4.E45 */
+
+  /* A54/A55 (MFeval: the paper's atan/tan form, not 4.E77/78). Without
+   * longitudinal slip alpha_eq is alpha itself (for |alpha| < 90 deg). */
+  double alphat_eq = alphat, alphar_eq = alphar;
+  double kk = (kxk / kya_prime) * kappa;
+  kk *= kk;
+  if (kk != 0 || fabs (alphat) >= M_PI_2)
+    {
+      double tt = mmm_mf61_tan (alphat);
+      alphat_eq = mmm_mf61_atan (sqrt (tt * tt + kk)) * mmm_mf61_sign0 (alphat);
+    }
+  if (kk != 0 || fabs (alphar) >= M_PI_2)
+    {
+      double tr = mmm_mf61_tan (alphar);
+      alphar_eq = mmm_mf61_atan (sqrt (tr * tr + kk)) * mmm_mf61_sign0 (alphar);
+    }
+  /* A56: MFeval uses Fz0, not Fz0' */
+  double s = tyre->r0_m
+             * (p->SSZ1 + p->SSZ2 * fy * tyre->inv_fnomin + (p->SSZ3 + p->SSZ4 * dfz) * gamma) * p->LS;
+  /* 4.E75 with Cr = 1 (no turn slip): cos(atan(x)) = 1/sqrt(1 + x^2) */
+  double br_a = br * alphar_eq;
+  double mzr = dr / sqrt (1 + br_a * br_a);
+  /* 4.E74. MFeval: Gyk with the real camber, "to match TNO" */
+  double fy_prime = gyk * lat0.fy0;
+  /* 4.E73. MFeval: times LFZO, as TNO's dteval does */
+  double t = dt * mmm_mf61_cos_c_atan (ct, mmm_mf61_curve_arg (bt, et, alphat_eq)) * cos_alpha_prime * p->LFZO;
+  t *= pt.smooth;
+  mzr *= pt.smooth;
+  double mz = -t * fy_prime + mzr + s * fx; /* 4.E71, 4.E72 */
+
+  double my = mmm_mf61_my (tyre, &pt, fx);
+  double mx = want_mx ? mmm_mf61_mx (tyre, &pt, fy) : 0.0;
+
+  double side = mirror ? -1.0 : 1.0;
+  out->fx_n = fx;
+  out->fy_n = side * fy;
+  out->mx_nm = side * mx;
+  out->my_nm = my;
+  out->mz_nm = side * mz;
+  out->trail_m = t;
+  out->mzr_nm = side * mzr;
+  out->mu_x = mux;
+  /* MFeval: with limit checks a negative mu_y is reported positive (Fy is not affected) */
+  out->mu_y = limits ? fabs (lat.muy) : lat.muy;
+  out->kya_n_per_rad = lat.kya;
+  out->kxk_n = kxk;
 }
 
 void
 mmm_mf61_eval (const MmmMf61Tyre *tyre, const MmmMf61Input *input, const MmmMf61Options *options,
                MmmMf61Output *output)
 {
-  memset (output, 0, sizeof *output);
+  mmm_mf61_eval_core (tyre, input, options, true, output);
 }
 
 void
 mmm_mf61_eval_forces (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
                       const MmmMf61Options *options, MmmMf61Forces *forces)
 {
-  memset (forces, 0, sizeof *forces);
+  MmmMf61Output out;
+  mmm_mf61_eval_core (tyre, input, options, false, &out);
+  forces->fx_n = out.fx_n;
+  forces->fy_n = out.fy_n;
+  forces->mz_nm = out.mz_nm;
+  forces->my_nm = out.my_nm;
+  forces->flags = out.flags;
 }

@@ -35,8 +35,7 @@ typedef struct {
   double cy;
   double bt_scale;      /* LKY / LMUY* in Bt (paper A58) */
   double br_scale;      /* QBZ9 LKY / LMUY* in Br (4.E45) */
-  bool pky5_zero;       /* Kya at zero camber is Kya without the (1 - PKY3|g|) factor */
-  bool mx_draft_paper;  /* both QSX1..11 and QSX12..14 non-zero: MFeval's draft-paper eq. 49 */
+  double my_pressure_default; /* (P/NOMPRES)^QSY8 of My (A48) at default_pressure_pa */
 } MmmMf61Tyre;
 
 typedef struct {

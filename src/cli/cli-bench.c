@@ -7,9 +7,10 @@ mmm_cli_bench_main (int argc, char **argv)
 {
   if (argc > 1 && (strcmp (argv[1], "--help") == 0 || strcmp (argv[1], "-h") == 0))
     {
-      printf ("Usage: mmm-cli bench\n\nTimes the MF6.1 tyre model (and the solver, once built) on one core.\n");
+      printf ("Usage: mmm-cli bench\n\nTimes the MF6.1 tyre model and the Moment Method solver on one core.\n");
       return 0;
     }
   int status = mmm_cli_bench_tyre (stdout);
+  status |= mmm_cli_bench_solver (stdout);
   return status;
 }

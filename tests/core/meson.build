@@ -1,9 +1,20 @@
 # Tests of the vehicle model, solver and KPIs.
 mmm_core_model_tests = [
+  'model-linear',
+  'model-geometry',
+  'model-symmetry',
+  'solver',
+  'kpi',
 ]
 
 # Tests of setup files (YAML).
 mmm_core_setup_tests = [
+  'setup-roundtrip',
+  'setup-errors',
+  'setup-range',
+  'setup-tyres',
+  'setup-save',
+  'setup-fsae',
 ]
 
 foreach t : mmm_core_model_tests + mmm_core_setup_tests

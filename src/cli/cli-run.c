@@ -1,0 +1,228 @@
+/* mmm-cli run SETUP.yaml: solve the diagram of a setup, print its KPI zones
+ * and write grid.csv, steady_state.csv and kpi.json. */
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli-run-output.h"
+#include "mmm-cli.h"
+#include "mmm-grid.h"
+#include "mmm-kpi.h"
+#include "mmm-setup-yaml.h"
+#include "mmm-solver.h"
+#include "mmm-steady-state.h"
+#include "mmm-vehicle-model.h"
+
+typedef struct
+{
+  const char *stage;
+  double last;
+} MmmCliProgress;
+
+static bool
+mmm_cli_run_progress_cb (double fraction, void *user_data)
+{
+  MmmCliProgress *p = user_data;
+  if (fraction - p->last >= 0.01 || fraction >= 1)
+    {
+      fprintf (stderr, "\r%s: %3.0f%%", p->stage, 100 * fraction);
+      p->last = fraction;
+    }
+  return true;
+}
+
+static void
+mmm_cli_run_usage (FILE *out)
+{
+  fprintf (out, "Usage: mmm-cli run SETUP.yaml [--speed-kph V] [--delta MIN:STEP:MAX]\n"
+                "                  [--beta MIN:STEP:MAX] [--out DIR] [--quiet]\n\n"
+                "Solves the Milliken Moment Diagram of a setup at one speed, prints its KPIs\n"
+                "and writes DIR/grid.csv, DIR/steady_state.csv and DIR/kpi.json (DIR: out).\n");
+}
+
+/* "MIN:STEP:MAX" in degrees. */
+static bool
+mmm_cli_run_parse_range (const char *text, double *min, double *step, double *max)
+{
+  char *end;
+  *min = strtod (text, &end);
+  if (end == text || *end != ':')
+    return false;
+  const char *s = end + 1;
+  *step = strtod (s, &end);
+  if (end == s || *end != ':')
+    return false;
+  s = end + 1;
+  *max = strtod (s, &end);
+  return end != s && *end == '\0' && *step > 0 && *max >= *min;
+}
+
+static int
+mmm_cli_run_write (const char *dir, const char *name, const MmmCliRunResult *r, int which)
+{
+  char path[4096];
+  snprintf (path, sizeof path, "%s/%s", dir, name);
+  FILE *f = fopen (path, "w");
+  if (f == NULL)
+    {
+      fprintf (stderr, "mmm-cli run: %s: %s\n", path, strerror (errno));
+      return -1;
+    }
+  int status = which == 0   ? mmm_cli_run_write_grid_csv (f, r->grid)
+               : which == 1 ? mmm_cli_run_write_steady_state_csv (f, r->line)
+                            : mmm_cli_run_write_kpi_json (f, r);
+  if (fclose (f) != 0 || status != 0)
+    {
+      fprintf (stderr, "mmm-cli run: %s: write error\n", path);
+      return -1;
+    }
+  return 0;
+}
+
+static int
+mmm_cli_run_fail (const MmmError *error)
+{
+  char buf[2048];
+  fprintf (stderr, "mmm-cli run: %s\n", mmm_error_format (error, buf, sizeof buf));
+  return 1;
+}
+
+int
+mmm_cli_run_main (int argc, char **argv)
+{
+  const char *setup_path = NULL, *out_dir = "out";
+  double speed_kph = 0;
+  bool quiet = false, have_delta = false, have_beta = false;
+  double dmin = 0, dstep = 0, dmax = 0, bmin = 0, bstep = 0, bmax = 0;
+  for (int i = 1; i < argc; i++)
+    {
+      const char *a = argv[i];
+      bool has_value = i + 1 < argc;
+      if (strcmp (a, "--help") == 0 || strcmp (a, "-h") == 0)
+        {
+          mmm_cli_run_usage (stdout);
+          return 0;
+        }
+      else if (strcmp (a, "--quiet") == 0)
+        quiet = true;
+      else if (strcmp (a, "--speed-kph") == 0 && has_value)
+        {
+          char *end;
+          speed_kph = strtod (argv[++i], &end);
+          if (*end != '\0' || !(speed_kph > 0))
+            {
+              fprintf (stderr, "mmm-cli run: --speed-kph needs a positive number\n");
+              return 2;
+            }
+        }
+      else if (strcmp (a, "--delta") == 0 && has_value)
+        {
+          if (!mmm_cli_run_parse_range (argv[++i], &dmin, &dstep, &dmax))
+            {
+              fprintf (stderr, "mmm-cli run: --delta needs MIN:STEP:MAX with STEP > 0\n");
+              return 2;
+            }
+          have_delta = true;
+        }
+      else if (strcmp (a, "--beta") == 0 && has_value)
+        {
+          if (!mmm_cli_run_parse_range (argv[++i], &bmin, &bstep, &bmax))
+            {
+              fprintf (stderr, "mmm-cli run: --beta needs MIN:STEP:MAX with STEP > 0\n");
+              return 2;
+            }
+          have_beta = true;
+        }
+      else if (strcmp (a, "--out") == 0 && has_value)
+        out_dir = argv[++i];
+      else if (a[0] == '-' || setup_path != NULL)
+        {
+          fprintf (stderr, "mmm-cli run: unexpected argument '%s'\n\n", a);
+          mmm_cli_run_usage (stderr);
+          return 2;
+        }
+      else
+        setup_path = a;
+    }
+  if (setup_path == NULL)
+    {
+      mmm_cli_run_usage (stderr);
+      return 2;
+    }
+
+  MmmError error;
+  mmm_error_clear (&error);
+  MmmSetup setup;
+  if (mmm_setup_load_file (setup_path, &setup, &error) != MMM_OK)
+    return mmm_cli_run_fail (&error);
+  MmmSimulation *sim = &setup.simulation;
+  if (speed_kph > 0)
+    sim->speed_mps = speed_kph / 3.6;
+  if (have_delta)
+    sim->delta_min_deg = dmin, sim->delta_step_deg = dstep, sim->delta_max_deg = dmax;
+  if (have_beta)
+    sim->beta_min_deg = bmin, sim->beta_step_deg = bstep, sim->beta_max_deg = bmax;
+
+  int status = 1;
+  MmmVehicleModel *model = malloc (sizeof *model);
+  MmmGrid *grid = NULL;
+  MmmSteadyStateLine *line = NULL;
+  MmmSolver solver;
+  if (model == NULL)
+    {
+      fprintf (stderr, "mmm-cli run: out of memory\n");
+      goto out;
+    }
+  if (mmm_vehicle_model_init (model, &setup, &error) != MMM_OK
+      || mmm_solver_init (&solver, model, sim, NULL, &error) != MMM_OK)
+    {
+      status = mmm_cli_run_fail (&error);
+      goto out;
+    }
+
+  bool show = !quiet && isatty (fileno (stderr));
+  MmmCliProgress progress = { "grid", -1 };
+  MmmRunOptions options = { show ? mmm_cli_run_progress_cb : NULL, &progress };
+  if (mmm_grid_run (&solver, sim, &options, &grid, &error) != MMM_OK)
+    {
+      status = mmm_cli_run_fail (&error);
+      goto out;
+    }
+  progress.stage = "\nsteady state";
+  progress.last = -1;
+  if (mmm_steady_state_solve (&solver, sim, &options, &line, &error) != MMM_OK)
+    {
+      status = mmm_cli_run_fail (&error);
+      goto out;
+    }
+  if (show)
+    fputc ('\n', stderr);
+  MmmKpis kpis;
+  MmmKpiInputs in = { grid, line, &solver };
+  if (mmm_kpi_compute (&in, &kpis, &error) != MMM_OK)
+    {
+      status = mmm_cli_run_fail (&error);
+      goto out;
+    }
+
+  MmmCliRunResult result = { &setup, grid, line, &kpis };
+  mmm_cli_run_print_table (stdout, &result);
+  if (mkdir (out_dir, 0777) != 0 && errno != EEXIST)
+    {
+      fprintf (stderr, "mmm-cli run: %s: %s\n", out_dir, strerror (errno));
+      goto out;
+    }
+  if (mmm_cli_run_write (out_dir, "grid.csv", &result, 0) != 0
+      || mmm_cli_run_write (out_dir, "steady_state.csv", &result, 1) != 0
+      || mmm_cli_run_write (out_dir, "kpi.json", &result, 2) != 0)
+    goto out;
+  status = 0;
+out:
+  mmm_steady_state_line_free (line);
+  mmm_grid_free (grid);
+  free (model);
+  mmm_setup_clear (&setup);
+  return status;
+}

@@ -1,0 +1,38 @@
+/* Private: the frame every plot shares — background, grid, axes with ticks and units, an
+ * optional secondary y axis, the title block, and the "nothing to plot" message. */
+#pragma once
+
+#include "mmm-plot-axes.h"
+#include "mmm-plot-canvas.h"
+
+typedef struct
+{
+  const char *x_label;  /* Pango markup, with unit */
+  const char *y_label;  /* Pango markup, with unit */
+  const char *y2_label; /* Pango markup of the right axis; NULL: none */
+  double y2_per_y;      /* right-axis value per left-axis value (e.g. C_N per N·m); 0: none */
+} MmmPlotAxesSpec;
+
+/* Fills the page with the background, then draws grid, frame, ticks, tick labels and axis
+ * titles around view->area. */
+void mmm_plot_axes_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotAxesSpec *spec,
+                         int width, int height);
+
+/* The title block above the plot area: title (bold) and a detail line (both plain text,
+ * either may be NULL). Does nothing when the style hides titles. */
+void mmm_plot_axes_draw_title (MmmPlotCanvas *c, const MmmPlotView *view, const char *title,
+                               const char *detail);
+
+/* An explanatory message centred in the plot area, in place of data. */
+void mmm_plot_axes_draw_message (MmmPlotCanvas *c, const MmmPlotView *view, const char *message,
+                                 const char *detail);
+
+/* A horizontal line at data value y across the plot area (clipped by the caller). */
+void mmm_plot_axes_hline (MmmPlotCanvas *c, const MmmPlotView *view, double y);
+
+/* Clips the context to the plot area (the caller saves and restores). */
+void mmm_plot_axes_clip (MmmPlotCanvas *c, const MmmPlotView *view);
+
+/* Right-margin widths the layout reserves, in points. */
+#define MMM_PLOT_LAYOUT_Y2_PT 74.0
+#define MMM_PLOT_LAYOUT_COLOURBAR_PT 64.0
