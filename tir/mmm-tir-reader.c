@@ -10,6 +10,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <locale.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -441,9 +442,29 @@ mmm_tir_parser_finish (MmmTirParser *parser)
   return MMM_OK;
 }
 
+/* .tir numbers always use '.', whatever LC_NUMERIC the program (the GUI) runs
+ * with, so parsing switches this thread to the C locale and back. */
+static MmmStatus mmm_tir_parse_in_c_locale (const char *text, unsigned long length,
+                                            const char *name, MmmTirParams *params,
+                                            MmmError *error);
+
 MmmStatus
 mmm_tir_parse (const char *text, unsigned long length, const char *name, MmmTirParams *params,
                MmmError *error)
+{
+  locale_t c_locale = newlocale (LC_NUMERIC_MASK, "C", (locale_t) 0);
+  if (c_locale == (locale_t) 0)
+    return mmm_error_set (error, MMM_ERROR_NOMEM, name, 0, 0, NULL, "cannot create the C locale");
+  locale_t previous = uselocale (c_locale);
+  MmmStatus status = mmm_tir_parse_in_c_locale (text, length, name, params, error);
+  uselocale (previous);
+  freelocale (c_locale);
+  return status;
+}
+
+static MmmStatus
+mmm_tir_parse_in_c_locale (const char *text, unsigned long length, const char *name,
+                           MmmTirParams *params, MmmError *error)
 {
   MmmTirParser *parser = calloc (1, sizeof *parser);
   if (parser == NULL)

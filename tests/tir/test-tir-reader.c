@@ -1,4 +1,5 @@
 /* The .tir reader against good files, every error class, and corrupted input. */
+#include <locale.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -355,9 +356,33 @@ mmm_test_reference_files (void)
   MMM_CHECK (p.UNLOADED_RADIUS == 0.26 && p.PDY1 == 3);
 }
 
+/* The GUI runs with the user's LC_NUMERIC; a decimal comma locale must not
+ * change how "0.2" in a .tir file reads. */
+static void
+mmm_test_locale_independent (void)
+{
+  static const char *comma_locales[] = { "nl_NL.UTF-8", "de_DE.UTF-8", "fr_FR.UTF-8",
+                                         "th_TH.UTF-8" };
+  const char *found = NULL;
+  for (size_t i = 0; i < sizeof comma_locales / sizeof comma_locales[0] && !found; i++)
+    if (setlocale (LC_NUMERIC, comma_locales[i]) != NULL)
+      found = comma_locales[i];
+  if (found == NULL)
+    {
+      printf ("no nl/de/fr locale installed: locale independence checked only in C\n");
+      return;
+    }
+  MmmTirParams p;
+  MmmError e;
+  MMM_CHECK (mmm_test_parse (mmm_minimal_tir, &p, &e) == MMM_OK);
+  MMM_CHECK_MSG (p.UNLOADED_RADIUS == 0.2 && p.QDZ1 == 0.08, "under %s", found);
+  setlocale (LC_NUMERIC, "C");
+}
+
 int
 main (void)
 {
+  mmm_test_locale_independent ();
   mmm_test_minimal ();
   mmm_test_syntax_variants ();
   mmm_test_errors ();
