@@ -8,7 +8,7 @@ mmm_setup: 1
 name: FSAE car (typical, 2025)
 notes: |
   Typical Formula SAE car with aero, on mmm's bundled illustrative 10-inch
-  slick (MF6.1) with the usual 0.65 rig-to-tarmac friction scale of TTC fits.
+  slick (MF6.1), whose grip is already at track level (friction scale 1).
   Not a specific team's car. Roll gradient about 0.7 deg/g, TLLTD about 51 %
   front. Sources of the numbers: data/setups/README.md.
 
@@ -78,14 +78,14 @@ vehicle:
       model: mf61
       tir_file: ../tyres/fsae-10in-slick.tir
       pressure_kpa: 83            # 12 psi
-      friction_scale: 0.65        # TTC rig (sandpaper belt) to tarmac, MODEL.md §7;
-                                  # use 1 with a tyre already at track level (README.md)
+      friction_scale: 1           # the bundled tyre is at track level; a raw TTC
+                                  # rig fit needs about 0.6-0.7 (MODEL.md §7, README.md)
       mirror: auto
     rear:
       model: mf61
       tir_file: ../tyres/fsae-10in-slick.tir
       pressure_kpa: 83
-      friction_scale: 0.65
+      friction_scale: 1
       mirror: auto
 
 # The seed tool's default grid: 33 x 25 points at 70 km/h.

@@ -103,7 +103,7 @@ main (void)
       MMM_CHECK (strcmp (tyres[i]->tir_file, "../tyres/fsae-10in-slick.tir") == 0);
       MMM_CHECK (tyres[i]->tir.fittyp == 61);
       IN_RANGE (tyres[i]->pressure_pa, 80000, 86000);
-      IN_RANGE (tyres[i]->friction_scale, 0.6, 0.7);
+      IN_RANGE (tyres[i]->friction_scale, 1.0, 1.0);
       MMM_CHECK (tyres[i]->mirror == MMM_TYRE_MIRROR_AUTO);
       /* The pressure is within the file's valid range. */
       MMM_CHECK (tyres[i]->pressure_pa >= tyres[i]->tir.PRESMIN
