@@ -1,20 +1,21 @@
 /* Elementary functions for the MF6.1 evaluation, inlined.
  *
- * One full evaluation calls atan about 25 times and sin/cos/tan another 15;
- * through libm that alone costs ~500 ns, twice the budget. These versions are
- * accurate to a few units in the last place (checked against libm over their
- * whole range by tests/tir/test-mf61-math.c), branch-free on the usual path, and
- * several times faster because they skip the slow paths libm needs for
- * correct rounding.
+ * A full combined-slip evaluation calls atan up to ~25 times and sin, cos and
+ * tan another ~15. Through glibc's libm that alone took ~400 ns here, more than
+ * the whole budget. These versions are accurate to two units in the last place
+ * (atan relative, sin/cos absolute; tests/tir/test-mf61-math.c checks them
+ * against libm), branch-free on the usual path, and two to three times
+ * cheaper, since they need not round correctly in every case.
  *
- * atan: atan(u) = atan(c) + atan((u - c) / (1 + u c)) with c the nearest
- * multiple of 1/16, so the remainder |t| <= 1/32 and the odd Taylor series to
- * t^11 leaves an error below 1e-19. |x| > 1 goes through atan(x) = pi/2 - atan(1/x).
+ * atan: with c = |x| rounded to 5 significant bits (a table node, exact),
+ * atan|x| = atan(c) + atan(t), t = (|x| - c) / (1 + |x| c), |t| <= 1/64; the odd
+ * series of atan(t) to t^7 then leaves less than 1/4 ulp. Below 2^-10 the node
+ * is 0; above 2^11, and for NaN and infinities, libm does the work.
  *
- * sin, cos, tan: x = n pi/2 + r with |r| <= pi/4 (Cody-Waite: pi/2 split so n
- * pi/2 is exact for |n| < 2^20), then Taylor series of sin r to r^15 and cos r to
- * r^16 (truncation < 1e-16). Outside |x| < 8e5, and for NaN and infinities,
- * libm does the work. */
+ * sin, cos, tan: x = n pi + r with |r| <= pi/2 (Cody-Waite, pi in two parts so
+ * n pi is exact for |n| < 2^20), then the Taylor series of sin r to r^21 and
+ * cos r to r^20, whose first omitted terms are below 2e-17. Beyond |x| = 1e6,
+ * and for NaN and infinities, libm does the work. */
 #pragma once
 
 #include <math.h>
@@ -30,6 +31,7 @@
 static inline double
 mmm_mf61_atan_node (unsigned index)
 {
+  /* clang-format off */
   static const double nodes[1 + 21 * 16] = {
     0.0,
     0.0009765621895593195, 0.0010375972838879515, 0.001098632370485895, 0.0011596674488984062,
@@ -117,6 +119,7 @@ mmm_mf61_atan_node (unsigned index)
     1.5701452852202125, 1.570171326876277, 1.5701953653287817, 1.5702176231557952,
     1.5702382911385357, 1.5702575337435851, 1.5702754935086582, 1.570292294579515,
   };
+  /* clang-format on */
   return nodes[index];
 }
 

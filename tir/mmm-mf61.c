@@ -8,8 +8,8 @@
  * departs from the book, MFeval is followed and the comment says "MFeval:";
  * ../shared/tir/MF61-NOTES.md lists those places.
  *
- * Not modelled: turn slip (phit must be 0; MFeval's useMode x1), the alpha* /
- * gamma* = tan/sin forms (useMode x1x, as TNO), transients, and the radii,
+ * Not modelled: turn slip (phit must be 0: MFeval useMode ..1), the alpha* /
+ * gamma* = tan/sin forms (useMode .1., as TNO), transients, and the radii,
  * contact patch and relaxation lengths (not needed for forces). */
 #include "mmm-mf61.h"
 
@@ -53,26 +53,32 @@ mmm_mf61_curve_arg (double b, double e, double x)
 
 /* sin(C atan(w)) and cos(C atan(w)), the Magic Formula's outer shape. Shape
  * factors of exactly 1 or 2 are common in fits (RCX1, RCY1, PKY4 = 2) and have
- * algebraic forms that need neither atan nor sin; the constant C makes the
- * branch free to predict. */
+ * algebraic forms that need neither atan nor sin; mmm_mf61_prepare() records
+ * which ones are (MMM_MF61_SHAPE_*), so the test is an integer compare that
+ * never mispredicts. Beyond |w| = 1e150 (w^2 overflows) and for NaN the general
+ * form takes over. */
 static inline double
-mmm_mf61_sin_c_atan (double c, double w)
+mmm_mf61_sin_c_atan (const MmmMf61Tyre *tyre, int which, double c, double w)
 {
-  if (c == 1)
-    return w / sqrt (1 + w * w);
-  if (c == 2)
-    return 2 * w / (1 + w * w);
+  int kind = tyre->shape_kind[which];
+  if (kind != MMM_MF61_SHAPE_GENERAL && fabs (w) < 1e150)
+    return kind == MMM_MF61_SHAPE_ONE ? w / sqrt (1 + w * w) : 2 * w / (1 + w * w);
   return mmm_mf61_sin (c * mmm_mf61_atan (w));
 }
 
 static inline double
-mmm_mf61_cos_c_atan (double c, double w)
+mmm_mf61_cos_c_atan (const MmmMf61Tyre *tyre, int which, double c, double w)
 {
-  if (c == 1)
-    return 1 / sqrt (1 + w * w);
-  if (c == 2)
-    return (1 - w * w) / (1 + w * w);
+  int kind = tyre->shape_kind[which];
+  if (kind != MMM_MF61_SHAPE_GENERAL && fabs (w) < 1e150)
+    return kind == MMM_MF61_SHAPE_ONE ? 1 / sqrt (1 + w * w) : (1 - w * w) / (1 + w * w);
   return mmm_mf61_cos (c * mmm_mf61_atan (w));
+}
+
+static unsigned char
+mmm_mf61_shape_kind (double c)
+{
+  return c == 1 ? MMM_MF61_SHAPE_ONE : c == 2 ? MMM_MF61_SHAPE_TWO : MMM_MF61_SHAPE_GENERAL;
 }
 
 void
@@ -104,6 +110,13 @@ mmm_mf61_prepare (MmmMf61Tyre *tyre, const MmmTirParams *params)
 
   tyre->cx = p->PCX1 * p->LCX;
   tyre->cy = p->PCY1 * p->LCY;
+  tyre->shape_kind[MMM_MF61_C_CX] = mmm_mf61_shape_kind (tyre->cx);
+  tyre->shape_kind[MMM_MF61_C_CY] = mmm_mf61_shape_kind (tyre->cy);
+  tyre->shape_kind[MMM_MF61_C_RCX1] = mmm_mf61_shape_kind (p->RCX1);
+  tyre->shape_kind[MMM_MF61_C_RCY1] = mmm_mf61_shape_kind (p->RCY1);
+  tyre->shape_kind[MMM_MF61_C_QCZ1] = mmm_mf61_shape_kind (p->QCZ1);
+  tyre->shape_kind[MMM_MF61_C_PKY4] = mmm_mf61_shape_kind (p->PKY4);
+  tyre->shape_kind[MMM_MF61_C_RVY5] = mmm_mf61_shape_kind (p->RVY5);
   /* Bt and Br divide by LMUY*; a zero friction scale would make them infinite
    * (and the force zero anyway), so treat 1/0 as 0 rather than poison Mz. */
   double inv_lmuy_star = tyre->lmuy_star != 0 ? 1.0 / tyre->lmuy_star : 0.0;
@@ -170,7 +183,7 @@ mmm_mf61_kya_shape (const MmmMf61Tyre *tyre, const MmmMf61LateralLoad *l, double
 {
   const MmmTirParams *p = &tyre->params;
   double x = l->kya_load / (p->PKY2 + p->PKY5 * gamma * gamma);
-  return mmm_mf61_sin_c_atan (p->PKY4, x);
+  return mmm_mf61_sin_c_atan (tyre, MMM_MF61_C_PKY4, p->PKY4, x);
 }
 
 /* Pure lateral force Fy0 (4.E19-E29) at camber gamma. MFeval: gamma* = gamma and
@@ -183,7 +196,8 @@ mmm_mf61_lateral (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, const MmmMf61
   double g2 = gamma * gamma;
   double kya = l->kya_scale * (1 - p->PKY3 * fabs (gamma)) * kya_shape; /* 4.E25 */
   double svyg = l->svyg_per_g * gamma;                                 /* 4.E28 */
-  double shy = l->shy0 + (l->kyg0 * gamma - svyg) / (kya + MMM_MF61_EPS * mmm_mf61_sign1 (kya)); /* 4.E27 */
+  double shy = l->shy0
+               + (l->kyg0 * gamma - svyg) / (kya + MMM_MF61_EPS * mmm_mf61_sign1 (kya)); /* 4.E27 */
   double svy = l->svy0 + svyg; /* 4.E29 */
   shy *= pt->smooth;
   svy *= pt->smooth;
@@ -198,7 +212,8 @@ mmm_mf61_lateral (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, const MmmMf61
   /* 4.E26: epsilon with the sign of Dy keeps By finite (and 0) when Dy is 0 */
   double by = kya / (tyre->cy * dy + MMM_MF61_EPS * mmm_mf61_sign1 (dy));
 
-  r->fy0 = dy * mmm_mf61_sin_c_atan (tyre->cy, mmm_mf61_curve_arg (by, ey, alphay)) + svy; /* 4.E19 */
+  double w = mmm_mf61_curve_arg (by, ey, alphay);
+  r->fy0 = dy * mmm_mf61_sin_c_atan (tyre, MMM_MF61_C_CY, tyre->cy, w) + svy; /* 4.E19 */
   r->muy = muy;
   r->kya = kya;
   r->shy = shy;
@@ -295,7 +310,8 @@ mmm_mf61_mx (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, double fy)
   if (p->QSX10 != 0)
     shape += p->QSX10 * mmm_mf61_atan (p->QSX11 * fzn) * gamma;
   return r0 * fz * p->LMX * shape
-         + r0 * p->LMX * (fy * (p->QSX13 + p->QSX14 * fabs (gamma)) - fz * p->QSX12 * gamma * fabs (gamma));
+         + r0 * p->LMX
+               * (fy * (p->QSX13 + p->QSX14 * fabs (gamma)) - fz * p->QSX12 * gamma * fabs (gamma));
 }
 
 /* Rolling resistance moment My: paper A48 (MFeval: the book's 4.E70 has the
@@ -322,8 +338,8 @@ mmm_mf61_my (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, double fx)
                                : pow (pt->p * tyre->inv_nompres, p->QSY8);
   double powers = (p->QSY7 != 0 ? exp (p->QSY7 * log (fzn)) : 1.0) * pressure_factor;
   double my = -tyre->r0_m * tyre->fnomin_n * p->LMY
-              * (p->QSY1 + p->QSY2 * fx * tyre->inv_fnomin + p->QSY3 * fabs (vn) + p->QSY4 * vn2 * vn2
-                 + (p->QSY5 + p->QSY6 * fzn) * g2)
+              * (p->QSY1 + p->QSY2 * fx * tyre->inv_fnomin + p->QSY3 * fabs (vn)
+                 + p->QSY4 * vn2 * vn2 + (p->QSY5 + p->QSY6 * fzn) * g2)
               * powers;
   if (vx < 0)
     my = -my;
@@ -352,12 +368,14 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
   MmmMf61Point pt;
   unsigned flags = mmm_mf61_point_init (tyre, input, limits, mirror, &pt);
 
-  memset (out, 0, sizeof *out);
-  out->flags = flags;
   /* MFeval sets Fz < 0 to 0 and every output is then 0; returning here also keeps
    * 0/0 out of By, Bx and the trail. NaN loads fall through and stay NaN. */
   if (pt.fz <= 0)
-    return;
+    {
+      memset (out, 0, sizeof *out);
+      out->flags = flags;
+      return;
+    }
 
   double fz = pt.fz, dfz = pt.dfz, dpi = pt.dpi;
   double alpha = pt.alpha, gamma = pt.gamma, kappa = pt.kappa, vx = pt.vx;
@@ -386,7 +404,8 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
               * (1 - p->PEX4 * mmm_mf61_sign0 (kappax)) * p->LEX; /* 4.E14 */
   if (limits && ex > 1)
     ex = 1;
-  double fx0 = dx * mmm_mf61_sin_c_atan (tyre->cx, mmm_mf61_curve_arg (bx, ex, kappax)) + svx; /* 4.E9 */
+  double wx = mmm_mf61_curve_arg (bx, ex, kappax);
+  double fx0 = dx * mmm_mf61_sin_c_atan (tyre, MMM_MF61_C_CX, tyre->cx, wx) + svx; /* 4.E9 */
   if (vx < 0)
     fx0 = -fx0; /* MFeval: driving backwards */
 
@@ -411,10 +430,14 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
   /* 4.E54, cos(atan(x)) = 1/sqrt(1 + x^2) */
   double bxa = (p->RBX1 + p->RBX3 * g2) * p->LXAL
                / sqrt (1 + (p->RBX2 * kappa) * (p->RBX2 * kappa));
-  double gxa = mmm_mf61_cos_c_atan (p->RCX1, mmm_mf61_curve_arg (bxa, exa, alpha + shxa)); /* 4.E51, 4.E53 */
+  double wxa = mmm_mf61_curve_arg (bxa, exa, alpha + shxa);            /* 4.E53 */
+  double gxa = mmm_mf61_cos_c_atan (tyre, MMM_MF61_C_RCX1, p->RCX1, wxa); /* 4.E51 */
   if (shxa != 0)
-    gxa /= mmm_mf61_cos_c_atan (p->RCX1, mmm_mf61_curve_arg (bxa, exa, shxa)); /* 4.E52 */
-  double fx = gxa * fx0;                                               /* 4.E50 */
+    {
+      double wxa0 = mmm_mf61_curve_arg (bxa, exa, shxa);
+      gxa /= mmm_mf61_cos_c_atan (tyre, MMM_MF61_C_RCX1, p->RCX1, wxa0); /* 4.E52 */
+    }
+  double fx = gxa * fx0; /* 4.E50 */
 
   /* Combined Fy, 4.E58-E67. At kappa = 0, Gyk is exactly 1 and SVyk exactly 0. */
   double gyk = 1.0, svyk = 0.0;
@@ -426,16 +449,20 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
         eyk = 1;
       double byk_arg = p->RBY2 * (alpha - p->RBY3);
       double byk = (p->RBY1 + p->RBY4 * g2) * p->LYKA / sqrt (1 + byk_arg * byk_arg); /* 4.E62 */
-      gyk = mmm_mf61_cos_c_atan (p->RCY1, mmm_mf61_curve_arg (byk, eyk, kappa + shyk)); /* 4.E59, 4.E61 */
+      double wyk = mmm_mf61_curve_arg (byk, eyk, kappa + shyk);          /* 4.E61 */
+      gyk = mmm_mf61_cos_c_atan (tyre, MMM_MF61_C_RCY1, p->RCY1, wyk); /* 4.E59 */
       if (shyk != 0)
-        gyk /= mmm_mf61_cos_c_atan (p->RCY1, mmm_mf61_curve_arg (byk, eyk, shyk)); /* 4.E60 */
+        {
+          double wyk0 = mmm_mf61_curve_arg (byk, eyk, shyk);
+          gyk /= mmm_mf61_cos_c_atan (tyre, MMM_MF61_C_RCY1, p->RCY1, wyk0); /* 4.E60 */
+        }
       double dvyk_factor = p->RVY1 + p->RVY2 * dfz + p->RVY3 * gamma;
       if (dvyk_factor != 0)
         {
           double dvyk = lat.muy * fz * dvyk_factor
                         / sqrt (1 + (p->RVY4 * alpha) * (p->RVY4 * alpha)); /* 4.E67 */
-          svyk = dvyk * mmm_mf61_sin_c_atan (p->RVY5, p->RVY6 * kappa) * p->LVYKA
-                 * pt.smooth; /* 4.E66 */
+          svyk = dvyk * mmm_mf61_sin_c_atan (tyre, MMM_MF61_C_RVY5, p->RVY5, p->RVY6 * kappa)
+                 * p->LVYKA * pt.smooth; /* 4.E66 */
         }
     }
   double fy = gyk * lat.fy0 + svyk; /* 4.E58 */
@@ -443,13 +470,14 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
   /* Aligning moment: trail and residual torque (4.E31-E47), combined (4.E71-E78) */
   double kya_prime = lat.kya + MMM_MF61_EPS * mmm_mf61_sign1 (lat.kya); /* 4.E39 */
   double alphar = alpha + lat.shy + lat.svy / kya_prime;                /* 4.E37, 4.E38 */
-  double alphat = alpha + p->QHZ1 + p->QHZ2 * dfz + (p->QHZ3 + p->QHZ4 * dfz) * gamma; /* 4.E34-35 */
+  double sht = p->QHZ1 + p->QHZ2 * dfz + (p->QHZ3 + p->QHZ4 * dfz) * gamma; /* 4.E35 */
+  double alphat = alpha + sht;                                              /* 4.E34 */
   /* A60: MFeval uses the paper's (1 + QDZ3 gamma + QDZ4 gamma^2), not |gamma| */
   double dt = (p->QDZ1 + p->QDZ2 * dfz) * (1 - p->PPZ1 * dpi) * (1 + p->QDZ3 * gamma + p->QDZ4 * g2)
               * pt.fz_mz * (tyre->r0_m * tyre->inv_fz0_scaled) * p->LTR;
   /* A58: the book's QBZ6 does not exist in MF6.1 files */
-  double bt = (p->QBZ1 + p->QBZ2 * dfz + p->QBZ3 * dfz * dfz) * (1 + p->QBZ4 * gamma + p->QBZ5 * fabs (gamma))
-              * tyre->bt_scale;
+  double bt = (p->QBZ1 + p->QBZ2 * dfz + p->QBZ3 * dfz * dfz)
+              * (1 + p->QBZ4 * gamma + p->QBZ5 * fabs (gamma)) * tyre->bt_scale;
   double ct = p->QCZ1; /* 4.E41 */
   /* 4.E44 with 2/pi (ports that write pi/2 here are wrong) */
   double et_sign = p->QEZ4 + p->QEZ5 * gamma;
@@ -460,7 +488,8 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
   /* 4.E47: one cos(alpha), and sign(Vx) = 0 at standstill as in MFeval */
   double dr = pt.fz_mz * tyre->r0_m
               * ((p->QDZ6 + p->QDZ7 * dfz) * p->LRES
-                 + ((p->QDZ8 + p->QDZ9 * dfz) * (1 + p->PPZ2 * dpi) + (p->QDZ10 + p->QDZ11 * dfz) * fabs (gamma))
+                 + ((p->QDZ8 + p->QDZ9 * dfz) * (1 + p->PPZ2 * dpi)
+                    + (p->QDZ10 + p->QDZ11 * dfz) * fabs (gamma))
                        * gamma * p->LKZC)
               * tyre->lmuy_star * mmm_mf61_sign0 (vx) * cos_alpha;
   double br = tyre->br_scale + p->QBZ10 * lat.by * tyre->cy; /* 4.E45 */
@@ -482,14 +511,16 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
     }
   /* A56: MFeval uses Fz0, not Fz0' */
   double s = tyre->r0_m
-             * (p->SSZ1 + p->SSZ2 * fy * tyre->inv_fnomin + (p->SSZ3 + p->SSZ4 * dfz) * gamma) * p->LS;
+             * (p->SSZ1 + p->SSZ2 * fy * tyre->inv_fnomin + (p->SSZ3 + p->SSZ4 * dfz) * gamma)
+             * p->LS;
   /* 4.E75 with Cr = 1 (no turn slip): cos(atan(x)) = 1/sqrt(1 + x^2) */
   double br_a = br * alphar_eq;
   double mzr = dr / sqrt (1 + br_a * br_a);
   /* 4.E74. MFeval: Gyk with the real camber, "to match TNO" */
   double fy_prime = gyk * lat0.fy0;
   /* 4.E73. MFeval: times LFZO, as TNO's dteval does */
-  double t = dt * mmm_mf61_cos_c_atan (ct, mmm_mf61_curve_arg (bt, et, alphat_eq)) * cos_alpha_prime * p->LFZO;
+  double wt = mmm_mf61_curve_arg (bt, et, alphat_eq);
+  double t = dt * mmm_mf61_cos_c_atan (tyre, MMM_MF61_C_QCZ1, ct, wt) * cos_alpha_prime * p->LFZO;
   t *= pt.smooth;
   mzr *= pt.smooth;
   double mz = -t * fy_prime + mzr + s * fx; /* 4.E71, 4.E72 */
@@ -498,6 +529,7 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
   double mx = want_mx ? mmm_mf61_mx (tyre, &pt, fy) : 0.0;
 
   double side = mirror ? -1.0 : 1.0;
+  out->flags = flags;
   out->fx_n = fx;
   out->fy_n = side * fy;
   out->mx_nm = side * mx;

@@ -6,12 +6,31 @@
  * Positive slip angle (contact point sliding to the left) gives Fy < 0; positive
  * inclination leans the wheel top to the right (-y).
  *
- * Pure functions over plain structs: no globals, no allocation, thread-safe. */
+ * Steady state only, with combined slip, inflation pressure and camber, and every
+ * scaling factor. Not modelled: turn slip (phit must be 0), MFeval's alpha* =
+ * tan(alpha) option (TNO does not use it either), transients, and the radii,
+ * deflection, contact patch and relaxation lengths.
+ *
+ * Pure functions over plain structs: no globals, no allocation, thread-safe. A
+ * prepared MmmMf61Tyre is read-only and may be shared between threads. */
 #pragma once
 
 #include <stdbool.h>
 
 #include "mmm-tir.h"
+
+/* Which shape factors C have the algebraic forms sin/cos(C atan w) of C = 1, 2. */
+enum {
+  MMM_MF61_C_CX,   /* PCX1 LCX */
+  MMM_MF61_C_CY,   /* PCY1 LCY */
+  MMM_MF61_C_RCX1,
+  MMM_MF61_C_RCY1,
+  MMM_MF61_C_QCZ1,
+  MMM_MF61_C_PKY4,
+  MMM_MF61_C_RVY5,
+  MMM_MF61_N_SHAPES
+};
+enum { MMM_MF61_SHAPE_GENERAL = 0, MMM_MF61_SHAPE_ONE, MMM_MF61_SHAPE_TWO };
 
 /* A tyre ready for evaluation: the file's parameters plus load- and
  * speed-independent quantities computed once by mmm_mf61_prepare(). */
@@ -36,6 +55,7 @@ typedef struct {
   double bt_scale;      /* LKY / LMUY* in Bt (paper A58) */
   double br_scale;      /* QBZ9 LKY / LMUY* in Br (4.E45) */
   double my_pressure_default; /* (P/NOMPRES)^QSY8 of My (A48) at default_pressure_pa */
+  unsigned char shape_kind[MMM_MF61_N_SHAPES]; /* MMM_MF61_SHAPE_* of each shape factor */
 } MmmMf61Tyre;
 
 typedef struct {
@@ -49,14 +69,23 @@ typedef struct {
   double pressure_pa;   /* inflation pressure; <= 0 means the file's INFLPRES (or NOMPRES) */
 } MmmMf61Input;
 
+/* NULL options mean every field false. */
 typedef struct {
-  bool use_limits; /* clamp inputs to the file's ranges as MF-Tool does (default off) */
-  bool mirror;     /* tyre fitted on the side opposite its TYRESIDE: alpha, gamma
-                      negated on input, Fy, Mx, Mz on output */
+  /* Clamp as MF-Tool / MFeval useMode 1xx do (default off): alpha, gamma, kappa
+   * and P saturate at the file's ranges, Fz at FZMAX (and at least FZMIN in the
+   * trail and residual torque), the curvature factors E at 1, and below VXLOW
+   * the low-speed mode fades slips and shifts. Off, every input is evaluated
+   * as given. Either way out-of-range inputs are flagged. */
+  bool use_limits;
+  /* The tyre is fitted on the side opposite its TYRESIDE: alpha and gamma are
+   * negated on input; Fy, Mx, Mz and Mzr on output. Range checks then apply to
+   * the negated inputs, in the tyre's own frame. Kya, trail, Fx, My unchanged. */
+  bool mirror;
 } MmmMf61Options;
 
 /* Bits in MmmMf61Output.flags: the input was outside the file's range (evaluated
- * as given when limits are off, clamped when they are on). */
+ * as given when limits are off, clamped when they are on). Fz <= 0 is not
+ * flagged: it is the wheel-lift case, with exactly zero outputs. */
 enum {
   MMM_MF61_OUT_OF_RANGE_FZ = 1u << 0,
   MMM_MF61_OUT_OF_RANGE_KAPPA = 1u << 1,
@@ -70,12 +99,13 @@ enum {
 typedef struct {
   double fx_n, fy_n;           /* forces, N */
   double mx_nm, my_nm, mz_nm;  /* moments, N m */
-  double trail_m;              /* pneumatic trail t */
-  double mzr_nm;               /* residual torque Mzr */
-  double mu_x, mu_y;           /* friction coefficients */
+  double trail_m;              /* pneumatic trail t, m (combined slip, 4.E73 times LFZO) */
+  double mzr_nm;               /* residual torque Mzr, N m (4.E75) */
+  double mu_x, mu_y;           /* friction coefficients (4.E13, 4.E23) at the point's load,
+                                  pressure and camber; mu_y made positive with limits on */
   double kya_n_per_rad;        /* cornering stiffness K_y,alpha (negative in ISO-W, as MFeval) */
-  double kxk_n;                /* longitudinal slip stiffness K_x,kappa */
-  unsigned flags;              /* MMM_MF61_OUT_OF_RANGE_* */
+  double kxk_n;                /* longitudinal slip stiffness K_x,kappa, N (4.E15) */
+  unsigned flags;              /* MMM_MF61_OUT_OF_RANGE_*, MMM_MF61_TURN_SLIP_IGNORED */
 } MmmMf61Output;
 
 /* Forces and aligning moment only: what a cornering vehicle model needs. */
@@ -85,12 +115,18 @@ typedef struct {
   unsigned flags;
 } MmmMf61Forces;
 
+/* Copies *params into *tyre and precomputes what does not depend on the
+ * operating point. params as read by mmm_tir_load_file() (FNOMIN, NOMPRES and
+ * UNLOADED_RADIUS positive); tyre is then self-contained. */
 void mmm_mf61_prepare (MmmMf61Tyre *tyre, const MmmTirParams *params);
 
-/* Full steady-state evaluation, every output. */
+/* Full steady-state evaluation, every output. Fz <= 0 gives exactly 0 in every
+ * output (MFeval sets negative loads to 0), so a lifted wheel needs no special
+ * case and produces no NaN. options may be NULL. output is written entirely. */
 void mmm_mf61_eval (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
                     const MmmMf61Options *options, MmmMf61Output *output);
 
-/* Fx, Fy, Mz, My only; exactly the values mmm_mf61_eval gives, computed faster. */
+/* Fx, Fy, Mz, My and flags only: bit for bit what mmm_mf61_eval gives, without
+ * the overturning moment. */
 void mmm_mf61_eval_forces (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
                            const MmmMf61Options *options, MmmMf61Forces *forces);

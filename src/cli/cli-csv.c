@@ -11,7 +11,8 @@ mmm_cli_csv_slurp (const char *path, char **text, size_t *length, MmmError *erro
 {
   FILE *file = strcmp (path, "-") == 0 ? stdin : fopen (path, "rb");
   if (file == NULL)
-    return mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "cannot open: %s", strerror (errno));
+    return mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "cannot open: %s",
+                          strerror (errno));
   char *buf = NULL;
   size_t used = 0, capacity = 0;
   MmmStatus status = MMM_OK;
@@ -214,6 +215,7 @@ mmm_cli_csv_read (const char *path, MmmCliCsv *csv, MmmError *error)
   csv->header = cells.items;
   csv->cells = cells.items + n_columns;
   csv->row_line = row_line;
+  csv->header_line = header_line;
   return MMM_OK;
 }
 
@@ -267,7 +269,8 @@ mmm_cli_csv_write_cell (FILE *out, const char *text)
 {
   size_t len = strlen (text);
   int quote = strpbrk (text, ",\"\r\n") != NULL
-              || (len > 0 && (isspace ((unsigned char) text[0]) || isspace ((unsigned char) text[len - 1])));
+              || (len > 0
+                  && (isspace ((unsigned char)text[0]) || isspace ((unsigned char)text[len - 1])));
   if (!quote)
     {
       fputs (text, out);

@@ -18,6 +18,7 @@ typedef struct {
   char **header;      /* owned array of n_columns names (pointing into text) */
   char **cells;       /* owned array of n_rows * n_columns cells, row-major */
   int *row_line;      /* owned: the 1-based file line of each record */
+  int header_line;    /* the 1-based file line of the header */
   const char *name;   /* file name for messages ("-" is standard input) */
 } MmmCliCsv;
 

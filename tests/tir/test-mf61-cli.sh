@@ -11,6 +11,10 @@ export LC_ALL
 cli=${MMM_CLI:?MMM_CLI is not set}
 tyre=${MMM_DATADIR:?MMM_DATADIR is not set}/tyres/fsae-10in-slick.tir
 refdir=${MMM_TIR_REFERENCE_DIR:-}
+if [ ! -x "$cli" ]; then
+  echo "mmm-cli is not built: $cli" >&2
+  exit 1
+fi
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 

@@ -49,9 +49,9 @@ main (void)
       mmm_math_note (&sin_abs, fabs (mmm_mf61_sin (x) - sin (x)), x);
       mmm_math_note (&cos_abs, fabs (mmm_mf61_cos (x) - cos (x)), x);
       if (fabs (cos (x)) > 1e-6 && x != 0)
-        mmm_math_note (&tan_rel,
-                       fabs (mmm_mf61_tan (x) - tan (x)) / fabs (tan (x)) - 2.3e-16 / fabs (cos (x)),
-                       x);
+        mmm_math_note (
+            &tan_rel, fabs (mmm_mf61_tan (x) - tan (x)) / fabs (tan (x)) - 2.3e-16 / fabs (cos (x)),
+            x);
     }
   for (double x = 40; x < 2e6; x *= 1.001)
     for (int s = -1; s <= 1; s += 2)

@@ -103,9 +103,12 @@ mmm_ref_check_file (const char *dir, const char *stem)
   /* Forces and moments: 1e-6 relative or 1e-3 N / N m, as the issue asks. The
    * other outputs get floors matched to their size (a trail is ~0.01 m). */
   MmmRefColumn cols[] = {
-    { "Fx", 1e-6, 1e-3, 0, 0, -1 },  { "Fy", 1e-6, 1e-3, 0, 0, -1 },  { "Mx", 1e-6, 1e-3, 0, 0, -1 },   { "My", 1e-6, 1e-3, 0, 0, -1 },
-    { "Mz", 1e-6, 1e-3, 0, 0, -1 },  { "t", 1e-6, 1e-8, 0, 0, -1 },   { "Mzr", 1e-6, 1e-5, 0, 0, -1 },  { "mux", 1e-6, 1e-9, 0, 0, -1 },
-    { "muy", 1e-6, 1e-9, 0, 0, -1 }, { "Kya", 1e-6, 1e-3, 0, 0, -1 }, { "Kxk", 1e-6, 1e-3, 0, 0, -1 },
+    { "Fx", 1e-6, 1e-3, 0, 0, -1 },  { "Fy", 1e-6, 1e-3, 0, 0, -1 },
+    { "Mx", 1e-6, 1e-3, 0, 0, -1 },  { "My", 1e-6, 1e-3, 0, 0, -1 },
+    { "Mz", 1e-6, 1e-3, 0, 0, -1 },  { "t", 1e-6, 1e-8, 0, 0, -1 },
+    { "Mzr", 1e-6, 1e-5, 0, 0, -1 }, { "mux", 1e-6, 1e-9, 0, 0, -1 },
+    { "muy", 1e-6, 1e-9, 0, 0, -1 }, { "Kya", 1e-6, 1e-3, 0, 0, -1 },
+    { "Kxk", 1e-6, 1e-3, 0, 0, -1 },
   };
   const int n_cols = (int) (sizeof cols / sizeof cols[0]);
   static const char *input_names[] = { "Fz", "kappa", "alpha_rad", "gamma_rad", "phit", "Vx", "P" };

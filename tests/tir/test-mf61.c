@@ -59,6 +59,17 @@ mmm_test_output_finite (const MmmMf61Output *o)
   return 1;
 }
 
+/* Every field equal bit for bit (memcmp of the whole struct would see padding). */
+static int
+mmm_test_output_same (const MmmMf61Output *a, const MmmMf61Output *b)
+{
+  const double va[] = { a->fx_n, a->fy_n, a->mx_nm, a->my_nm, a->mz_nm, a->trail_m,
+                        a->mzr_nm, a->mu_x, a->mu_y, a->kya_n_per_rad, a->kxk_n };
+  const double vb[] = { b->fx_n, b->fy_n, b->mx_nm, b->my_nm, b->mz_nm, b->trail_m,
+                        b->mzr_nm, b->mu_x, b->mu_y, b->kya_n_per_rad, b->kxk_n };
+  return memcmp (va, vb, sizeof va) == 0 && a->flags == b->flags;
+}
+
 static int
 mmm_test_output_zero (const MmmMf61Output *o)
 {
@@ -106,7 +117,8 @@ mmm_test_scaling (const MmmTirParams *base)
     {
       double alpha = a * DEG;
       double alpha_ref = (alpha + sht) / 0.7 - sht;
-      double cp = 15.0 / (15.0 / cos (alpha) + 1e-6), cp_ref = 15.0 / (15.0 / cos (alpha_ref) + 1e-6);
+      double cp = 15.0 / (15.0 / cos (alpha) + 1e-6),
+             cp_ref = 15.0 / (15.0 / cos (alpha_ref) + 1e-6);
       MmmMf61Output ts = mmm_test_eval (&scaled, fz, 0, alpha, 0, NULL);
       MmmMf61Output tr = mmm_test_eval (&ref, fz, 0, alpha_ref, 0, NULL);
       MMM_CHECK_CLOSE (ts.trail_m / cp, tr.trail_m / cp_ref, 1e-10, 1e-15);
@@ -188,7 +200,8 @@ mmm_test_zero_load (const MmmMf61Tyre *tyre)
     for (double a = -10; a <= 10; a += 5)
       {
         MmmMf61Output o = mmm_test_eval (tyre, loads[i], 0.1, a * DEG, 2 * DEG, NULL);
-        MMM_CHECK_MSG (mmm_test_output_zero (&o), "Fz = %g, alpha = %g deg: not all zero", loads[i], a);
+        MMM_CHECK_MSG (mmm_test_output_zero (&o), "Fz = %g, alpha = %g deg: not all zero", loads[i],
+                       a);
         MmmMf61Options lim = { .use_limits = true };
         o = mmm_test_eval (tyre, loads[i], 0.1, a * DEG, 2 * DEG, &lim);
         MMM_CHECK_MSG (mmm_test_output_zero (&o), "Fz = %g (limits): not all zero", loads[i]);
@@ -207,8 +220,10 @@ mmm_test_zero_load (const MmmMf61Tyre *tyre)
       MMM_CHECK_MSG (fabs (o.mz_nm) <= scale * fabs (at100.mz_nm), "Fz = %g: Mz %g", fz, o.mz_nm);
       MMM_CHECK_MSG (fabs (o.mx_nm) <= scale * fabs (at100.mx_nm), "Fz = %g: Mx %g", fz, o.mx_nm);
       MMM_CHECK_MSG (fabs (o.my_nm) <= scale * fabs (at100.my_nm), "Fz = %g: My %g", fz, o.my_nm);
-      MMM_CHECK_MSG (fabs (o.mzr_nm) <= scale * fabs (at100.mzr_nm), "Fz = %g: Mzr %g", fz, o.mzr_nm);
-      MMM_CHECK_MSG (fabs (o.kya_n_per_rad) <= scale * fabs (at100.kya_n_per_rad), "Fz = %g: Kya", fz);
+      MMM_CHECK_MSG (fabs (o.mzr_nm) <= scale * fabs (at100.mzr_nm), "Fz = %g: Mzr %g", fz,
+                     o.mzr_nm);
+      MMM_CHECK_MSG (fabs (o.kya_n_per_rad) <= scale * fabs (at100.kya_n_per_rad), "Fz = %g: Kya",
+                     fz);
     }
   /* With alpha = 0 as well (0/0 candidates in By, SHy, SHf and alpha_eq). */
   MmmMf61Output o = mmm_test_eval (tyre, 1e-300, 0, 0, 0, NULL);
@@ -268,7 +283,7 @@ mmm_test_limits (const MmmMf61Tyre *tyre)
   mmm_mf61_eval (tyre, &in, NULL, &a);
   mmm_mf61_eval (tyre, &in, &lim, &b);
   MMM_CHECK (a.flags == 0 && b.flags == 0);
-  MMM_CHECK (memcmp (&a, &b, sizeof a) == 0);
+  MMM_CHECK (mmm_test_output_same (&a, &b));
 
   /* Load above FZMAX */
   MmmMf61Input hi = in;
@@ -314,15 +329,21 @@ mmm_test_limits (const MmmMf61Tyre *tyre)
     {
       v = in;
       w = in;
-      double *fv = i == 0 ? &v.alpha_rad : i == 1 ? &v.gamma_rad : i == 2 ? &v.kappa : &v.pressure_pa;
-      double *fw = i == 0 ? &w.alpha_rad : i == 1 ? &w.gamma_rad : i == 2 ? &w.kappa : &w.pressure_pa;
+      double *fv = i == 0   ? &v.alpha_rad
+                   : i == 1 ? &v.gamma_rad
+                   : i == 2 ? &v.kappa
+                            : &v.pressure_pa;
+      double *fw = i == 0   ? &w.alpha_rad
+                   : i == 1 ? &w.gamma_rad
+                   : i == 2 ? &w.kappa
+                            : &w.pressure_pa;
       *fv = cases[i].out_value;
       *fw = cases[i].clamp_value;
       mmm_mf61_eval (tyre, &v, NULL, &a);
       mmm_mf61_eval (tyre, &v, &lim, &b);
       mmm_mf61_eval (tyre, &w, NULL, &c);
-      MMM_CHECK_MSG (a.flags == cases[i].flag && b.flags == cases[i].flag, "case %d: flags %u %u", i,
-                     a.flags, b.flags);
+      MMM_CHECK_MSG (a.flags == cases[i].flag && b.flags == cases[i].flag, "case %d: flags %u %u",
+                     i, a.flags, b.flags);
       MMM_CHECK_MSG (c.flags == 0, "case %d: clamp value flagged", i);
       MMM_CHECK_MSG (a.fx_n != c.fx_n || a.fy_n != c.fy_n, "case %d: not extrapolated", i);
       mmm_test_same_forces (&b, &c);
@@ -364,7 +385,8 @@ static void
 mmm_test_forces_equal (const MmmMf61Tyre *tyre)
 {
   unsigned state = 12345;
-  MmmMf61Options options[4] = { { false, false }, { true, false }, { false, true }, { true, true } };
+  MmmMf61Options options[4]
+      = { { false, false }, { true, false }, { false, true }, { true, true } };
   for (int i = 0; i < 4000; i++)
     {
       double r[6];
@@ -401,13 +423,13 @@ mmm_test_defaults (const MmmMf61Tyre *tyre)
   MmmMf61Output a, b;
   mmm_mf61_eval (tyre, &in, NULL, &a);
   mmm_mf61_eval (tyre, &in, &defaults, &b);
-  MMM_CHECK (memcmp (&a, &b, sizeof a) == 0);
+  MMM_CHECK (mmm_test_output_same (&a, &b));
   in.pressure_pa = tyre->params.INFLPRES;
   mmm_mf61_eval (tyre, &in, NULL, &b);
-  MMM_CHECK (memcmp (&a, &b, sizeof a) == 0);
+  MMM_CHECK (mmm_test_output_same (&a, &b));
   in.pressure_pa = -1;
   mmm_mf61_eval (tyre, &in, NULL, &b);
-  MMM_CHECK (memcmp (&a, &b, sizeof a) == 0);
+  MMM_CHECK (mmm_test_output_same (&a, &b));
   in.pressure_pa = 0.8 * tyre->params.INFLPRES;
   mmm_mf61_eval (tyre, &in, NULL, &b);
   MMM_CHECK (a.fy_n != b.fy_n);
