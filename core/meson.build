@@ -2,13 +2,18 @@
 # (mmm_core_setup_sources). Plain C11; libyaml only for the setup files.
 mmm_core_model_sources = files(
   'mmm-car-model.c',
+  'mmm-sidecar-model.c',
   'mmm-tyre-adapter.c',
+  'mmm-drive.c',
   'mmm-vehicle-model.c',
   'mmm-solver.c',
   'mmm-grid.c',
   'mmm-steady-state.c',
+  'mmm-sidecar-trim.c',
+  'mmm-sidecar-kpi.c',
   'mmm-kpi-grid.c',
   'mmm-kpi.c',
+  'mmm-auto-range.c',
 )
 
 mmm_core_setup_sources = files(
@@ -19,6 +24,9 @@ mmm_core_setup_sources = files(
   'mmm-setup-load.c',
   'mmm-setup-validate.c',
   'mmm-setup-writer.c',
+  'mmm-setup-sidecar.c',
+  'mmm-setup-path.c',
+  'mmm-roll-springs.c',
 )
 
 mmm_core_lib = static_library('mmm-core',

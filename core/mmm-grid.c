@@ -97,9 +97,10 @@ mmm_grid_solve_line (const MmmSolver *solver, MmmGrid *grid, int j)
     }
 }
 
-static MmmStatus
+MmmStatus
 mmm_grid_prepare (const MmmSolver *solver, const MmmSimulation *sim, MmmGrid **out, MmmError *error)
 {
+  *out = NULL;
   int nd = mmm_grid_axis_count (sim->delta_min_deg, sim->delta_step_deg, sim->delta_max_deg);
   int nb = mmm_grid_axis_count (sim->beta_min_deg, sim->beta_step_deg, sim->beta_max_deg);
   if (nd == 0)
@@ -153,10 +154,16 @@ mmm_grid_run (const MmmSolver *solver, const MmmSimulation *sim, const MmmRunOpt
           return mmm_error_set (error, MMM_ERROR_CANCELLED, NULL, 0, 0, NULL, "cancelled");
         }
     }
+  mmm_grid_finish (grid);
+  *out = grid;
+  return MMM_OK;
+}
+
+void
+mmm_grid_finish (MmmGrid *grid)
+{
   long total = 0;
   for (long i = 0; i < (long)grid->n_delta * grid->n_beta; i++)
     total += grid->points[i].iterations;
   grid->total_iterations = total;
-  *out = grid;
-  return MMM_OK;
 }

@@ -35,7 +35,7 @@ typedef struct
   double delta_step_deg; /* the grid's steps as requested */
   double beta_step_deg;
   int n_wheels;
-  char wheel_names[MMM_MAX_WHEELS][4]; /* "fl", ... */
+  char wheel_names[MMM_MAX_WHEELS][8]; /* "fl", ..., or "front", "rear", "side" */
   double speed_mps;
   double mass_kg; /* for C_N and KPIs */
   double wheelbase_m;
@@ -69,3 +69,12 @@ MmmStatus mmm_grid_run (const MmmSolver *solver, const MmmSimulation *sim,
  * mmm_grid_run does per line, for callers that spread lines over their own
  * workers. Lines are independent; distinct j may run concurrently. */
 void mmm_grid_solve_line (const MmmSolver *solver, MmmGrid *grid, int j);
+
+/* The two ends of mmm_grid_run for callers that solve the lines themselves:
+ * mmm_grid_prepare checks sim's ranges and returns in *grid a new grid with
+ * its axes and run constants filled and no point solved (free it with
+ * mmm_grid_free); once every line is solved, mmm_grid_finish sums the
+ * iterations. prepare, every line, finish: the same grid as mmm_grid_run. */
+MmmStatus mmm_grid_prepare (const MmmSolver *solver, const MmmSimulation *sim, MmmGrid **grid,
+                            MmmError *error);
+void mmm_grid_finish (MmmGrid *grid);

@@ -1,4 +1,6 @@
-/* The seven KPI zones for the car's left-turn side, MODEL.md §11. */
+/* The seven KPI zones for one turn direction, MODEL.md §11: s = +1 for
+ * left turns, -1 for right turns multiplies Ay wherever "largest" means
+ * "furthest into the turn". */
 #include "mmm-kpi.h"
 
 #include <math.h>
@@ -8,6 +10,22 @@
 #define MMM_DEG (M_PI / 180.0)
 
 static const char *const mmm_kpi_no_solver = "needs the vehicle model, and no solver was given";
+
+/* The inputs with the side they are computed for. */
+typedef struct
+{
+  const MmmGrid *grid;
+  const MmmSteadyStateLine *line;
+  const MmmSolver *solver;
+  MmmKpiSide side;
+  bool understeer_one_side;
+} MmmKpiJob;
+
+static double
+mmm_kpi_sign (const MmmKpiJob *in)
+{
+  return in->side == MMM_KPI_SIDE_RIGHT ? -1.0 : 1.0;
+}
 
 static void
 mmm_kpi_location_unavailable (MmmKpiLocation *loc, const char *reason)
@@ -66,7 +84,7 @@ mmm_kpi_on_edge (const MmmGrid *grid, int j, int k)
 
 /* Zone 1 at δ = β = 0. */
 static void
-mmm_kpi_entry (const MmmKpiInputs *in, MmmKpis *kpis)
+mmm_kpi_entry (const MmmKpiJob *in, MmmKpis *kpis)
 {
   const MmmGrid *grid = in->grid;
   int j0 = -1, k0 = -1;
@@ -89,9 +107,10 @@ mmm_kpi_entry (const MmmKpiInputs *in, MmmKpis *kpis)
 
 /* Zones 2, 3 and 6: extremes over the valid points. */
 static void
-mmm_kpi_extremes (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
+mmm_kpi_extremes (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
 {
   const MmmGrid *grid = in->grid;
+  const double s = mmm_kpi_sign (in);
   int lj = -1, lk = -1, xj = -1, xk = -1, nj = -1, nk = -1;
   double ay_best = 0, n_max = -INFINITY, n_min = INFINITY;
   for (int j = 0; j < grid->n_delta; j++)
@@ -100,8 +119,8 @@ mmm_kpi_extremes (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
         const MmmPoint *p = mmm_grid_point (grid, j, k);
         if (!mmm_point_is_valid (p))
           continue;
-        if (p->ay_mps2 > ay_best)
-          ay_best = p->ay_mps2, lj = j, lk = k;
+        if (s * p->ay_mps2 > ay_best)
+          ay_best = s * p->ay_mps2, lj = j, lk = k;
         if (p->n_nm > n_max)
           n_max = p->n_nm, xj = j, xk = k;
         if (p->n_nm < n_min)
@@ -110,7 +129,8 @@ mmm_kpi_extremes (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
 
   if (lj < 0)
     {
-      const char *why = "no valid point with Ay > 0 on the grid";
+      const char *why
+          = s > 0 ? "no valid point with Ay > 0 on the grid" : "no valid point with Ay < 0 on the grid";
       mmm_kpi_location_unavailable (&kpis->limit, why);
       MmmKpiDerivatives *d = &kpis->limit_derivatives;
       MmmKpiValue u = mmm_kpi_unavailable (why);
@@ -153,19 +173,21 @@ mmm_kpi_extremes (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
 
 /* Zone 4's cross-check: the best N = 0 crossing of the grid, solved afresh. */
 static void
-mmm_kpi_crossing (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
+mmm_kpi_crossing (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
 {
   const MmmGrid *grid = in->grid;
+  const double s = mmm_kpi_sign (in);
   int total = mmm_kpi_grid_crossings (grid, NULL, 0);
   kpis->n_crossings = total;
-  const char *none = "N changes sign nowhere on the grid at Ay > 0";
+  const char *none = s > 0 ? "N changes sign nowhere on the grid at Ay > 0"
+                           : "N changes sign nowhere on the grid at Ay < 0";
   MmmKpiCrossing *all = total > 0 ? malloc ((size_t)total * sizeof *all) : NULL;
   int best = -1;
   if (all != NULL)
     {
       mmm_kpi_grid_crossings (grid, all, total);
       for (int i = 0; i < total; i++)
-        if (all[i].ay_mps2 > 0 && (best < 0 || all[i].ay_mps2 > all[best].ay_mps2))
+        if (s * all[i].ay_mps2 > 0 && (best < 0 || s * all[i].ay_mps2 > s * all[best].ay_mps2))
           best = i;
     }
   else if (total > 0)
@@ -205,9 +227,10 @@ mmm_kpi_crossing (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
 
 /* Zones 4 and 5 from the solved steady-state line. */
 static void
-mmm_kpi_steady (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
+mmm_kpi_steady (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
 {
   const MmmSteadyStateLine *line = in->line;
+  const double s = mmm_kpi_sign (in);
   const char *why = NULL;
   int best = -1;
   if (line == NULL)
@@ -215,11 +238,12 @@ mmm_kpi_steady (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
   else
     {
       for (int i = 0; i < line->n_points; i++)
-        if (line->points[i].ay_mps2 > 0
-            && (best < 0 || line->points[i].ay_mps2 > line->points[best].ay_mps2))
+        if (s * line->points[i].ay_mps2 > 0
+            && (best < 0 || s * line->points[i].ay_mps2 > s * line->points[best].ay_mps2))
           best = i;
       if (best < 0)
-        why = "the steady-state line has no point with Ay > 0";
+        why = s > 0 ? "the steady-state line has no point with Ay > 0"
+                    : "the steady-state line has no point with Ay < 0";
     }
   if (why != NULL)
     {
@@ -234,7 +258,8 @@ mmm_kpi_steady (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
       return;
     }
   const MmmSteadyStatePoint *sp = &line->points[best];
-  bool at_edge = (best == line->n_points - 1 && line->at_limit_positive)
+  bool at_edge = (s > 0 ? (best == line->n_points - 1 && line->at_limit_positive)
+                        : (best == 0 && line->at_limit_negative))
                  || (sp->flags & MMM_POINT_OUTSIDE_GRID);
   mmm_kpi_location_set (&kpis->steady, sp->delta_deg, sp->beta_deg, sp->ay_mps2, sp->n_residual_nm,
                         mgl, at_edge);
@@ -252,7 +277,7 @@ mmm_kpi_steady (const MmmKpiInputs *in, MmmKpis *kpis, double mgl)
 
 /* Zone 7. */
 static void
-mmm_kpi_ride (const MmmKpiInputs *in, MmmKpis *kpis)
+mmm_kpi_ride (const MmmKpiJob *in, MmmKpis *kpis)
 {
   const MmmSolver *solver = in->solver;
   const char *why = NULL;
@@ -265,6 +290,10 @@ mmm_kpi_ride (const MmmKpiInputs *in, MmmKpis *kpis)
       MmmKpiValue u = mmm_kpi_unavailable (why);
       kpis->roll_gradient_deg_per_g = kpis->tlltd_percent = u;
       kpis->roll_stiffness_front_nm_per_deg = kpis->roll_stiffness_rear_nm_per_deg = u;
+      /* A sidecar's roll gradient is an input (MODEL.md §10). */
+      if (solver != NULL && solver->model->type == MMM_VEHICLE_SIDECAR)
+        kpis->roll_gradient_deg_per_g
+            = mmm_kpi_value (solver->model->sidecar.params.roll_gradient_deg_per_g);
     }
   else
     {
@@ -296,6 +325,10 @@ mmm_kpi_ride (const MmmKpiInputs *in, MmmKpis *kpis)
         {
           const MmmSteadyStatePoint *p = &line->points[i];
           if (fabs (p->ay_mps2) > 0.3 * MMM_GRAVITY_MPS2)
+            continue;
+          /* One side: its own points and the trim, which counts for both. */
+          if (in->understeer_one_side && i != line->trim_index
+              && !(mmm_kpi_sign (in) * p->ay_mps2 > 0))
             continue;
           double x = p->ay_mps2, y = p->road_wheel_deg * MMM_DEG, ys = p->delta_deg * MMM_DEG;
           sx += x, sy += y, sxx += x * x, sxy += x * y, sys += ys, sxys += x * ys;
@@ -332,18 +365,26 @@ mmm_kpi_ride (const MmmKpiInputs *in, MmmKpis *kpis)
 MmmStatus
 mmm_kpi_compute (const MmmKpiInputs *inputs, MmmKpis *kpis, MmmError *error)
 {
+  return mmm_kpi_compute_side (inputs, MMM_KPI_SIDE_LEFT, false, kpis, error);
+}
+
+MmmStatus
+mmm_kpi_compute_side (const MmmKpiInputs *in, MmmKpiSide side, bool one_sided_understeer,
+                      MmmKpis *kpis, MmmError *error)
+{
   memset (kpis, 0, sizeof *kpis);
-  if (inputs == NULL || inputs->grid == NULL)
+  if (in == NULL || in->grid == NULL)
     return mmm_error_set (error, MMM_ERROR_MISSING, NULL, 0, 0, NULL, "the KPIs need a grid");
-  const MmmGrid *grid = inputs->grid;
+  const MmmGrid *grid = in->grid;
   double mgl = grid->mass_kg * MMM_GRAVITY_MPS2 * grid->wheelbase_m;
   if (!(mgl > 0))
     return mmm_error_set (error, MMM_ERROR_RANGE, NULL, 0, 0, NULL,
                           "the grid has no mass or wheelbase for C_N");
-  mmm_kpi_entry (inputs, kpis);
-  mmm_kpi_extremes (inputs, kpis, mgl);
-  mmm_kpi_crossing (inputs, kpis, mgl);
-  mmm_kpi_steady (inputs, kpis, mgl);
-  mmm_kpi_ride (inputs, kpis);
+  MmmKpiJob job = { in->grid, in->line, in->solver, side, one_sided_understeer };
+  mmm_kpi_entry (&job, kpis);
+  mmm_kpi_extremes (&job, kpis, mgl);
+  mmm_kpi_crossing (&job, kpis, mgl);
+  mmm_kpi_steady (&job, kpis, mgl);
+  mmm_kpi_ride (&job, kpis);
   return MMM_OK;
 }

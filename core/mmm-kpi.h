@@ -1,4 +1,5 @@
-/* The KPI zones of a run (MODEL.md §11), for the car's left-turn side.
+/* The KPI zones of a run (MODEL.md §11), for one turn direction: the car's
+ * left-turn side, or either side of a sidecar (mmm-sidecar-kpi.h).
  *
  * Every number is an MmmKpiValue: a KPI that cannot be computed says so and
  * why, it is never 0 or NaN. Yaw moments are given in N·m and as
@@ -53,7 +54,7 @@ typedef struct
   bool available;
   const char *reason; /* when not available */
   int n_wheels;
-  char wheel_names[MMM_MAX_WHEELS][4];
+  char wheel_names[MMM_MAX_WHEELS][8];
   MmmKpiWheel wheels[MMM_MAX_WHEELS];
 } MmmKpiCarState;
 
@@ -110,6 +111,16 @@ typedef struct
   int understeer_points;                           /* steady-state points used */
 } MmmKpis;
 
+/* Which turn direction the zones are for. Control, stability, the diagram's
+ * slopes, the stability index and the understeer gradient keep their sign
+ * convention on both sides; N (balance) does not: in right turns N > 0 is
+ * understeer. */
+typedef enum
+{
+  MMM_KPI_SIDE_LEFT = 0, /* left turns, Ay > 0 (a car's KPIs) */
+  MMM_KPI_SIDE_RIGHT,    /* right turns, Ay < 0: grip is the most negative Ay */
+} MmmKpiSide;
+
 typedef struct
 {
   const MmmGrid *grid;            /* required */
@@ -119,8 +130,14 @@ typedef struct
                                      vehicle's constants is then unavailable */
 } MmmKpiInputs;
 
-/* Fills *kpis. Fails only on bad arguments. */
+/* Fills *kpis for left turns (a car). Fails only on bad arguments. */
 MmmStatus mmm_kpi_compute (const MmmKpiInputs *inputs, MmmKpis *kpis, MmmError *error);
+
+/* The same for one side. one_sided_understeer false (a car): the understeer
+ * gradient fits both turn directions; true (a sidecar): only the side's
+ * points and the line's trim point. */
+MmmStatus mmm_kpi_compute_side (const MmmKpiInputs *inputs, MmmKpiSide side,
+                                bool one_sided_understeer, MmmKpis *kpis, MmmError *error);
 
 /* Grid differences at node (j, k): central, one-sided at the edges or next
  * to invalid nodes (mmm-kpi-grid.c). */

@@ -5,6 +5,7 @@
  *
  * The setup is built in a private copy and only handed to the caller once all
  * of it passed, so nothing is ever half-loaded. */
+#include "mmm-roll-springs.h"
 #include "mmm-setup-schema.h"
 #include "mmm-setup-yaml.h"
 
@@ -64,20 +65,85 @@ mmm_setup_loader_missing (MmmSetupLoader *l, MmmSetupKey key, const char *why)
                                 why);
 }
 
+/* A car's roll stiffness: given (direct, required) or computed from each
+   axle's springs, bar and tyre (mmm-roll-springs.h), which then need the keys
+   their formulas use. */
+static MmmStatus
+mmm_setup_loader_roll (MmmSetupLoader *l)
+{
+  MmmCarParams *car = &l->setup->car;
+  bool suspension_given = l->marks.line[MMM_SETUP_KEY_SUSPENSION] != 0;
+  MmmSetupKey k_phi[2] = { MMM_SETUP_KEY_ROLL_STIFFNESS_FRONT, MMM_SETUP_KEY_ROLL_STIFFNESS_REAR };
+  if (car->roll_stiffness_from == MMM_ROLL_STIFFNESS_DIRECT)
+    {
+      for (int axle = 0; axle < 2 && suspension_given; axle++)
+        if (l->marks.line[k_phi[axle]] == 0)
+          return mmm_setup_loader_missing (l, k_phi[axle], "");
+      return MMM_OK;
+    }
+  for (int axle = 0; axle < 2; axle++)
+    if (l->marks.line[k_phi[axle]] != 0)
+      return mmm_setup_loader_fail (l, MMM_ERROR_RANGE, k_phi[axle], k_phi[axle],
+                                    "with 'roll_stiffness_from: springs' the roll stiffness is "
+                                    "computed from the springs: leave this key out");
+  MmmSetupKey axles[2] = { MMM_SETUP_KEY_SPRINGS_FRONT, MMM_SETUP_KEY_SPRINGS_REAR };
+  if (l->marks.line[MMM_SETUP_KEY_SPRINGS] == 0)
+    return mmm_setup_loader_missing (l, MMM_SETUP_KEY_SPRINGS,
+                                     " (roll_stiffness_from is springs)");
+  for (int axle = 0; axle < 2; axle++)
+    {
+      if (l->marks.line[axles[axle]] == 0)
+        return mmm_setup_loader_missing (l, axles[axle], " (one section per axle)");
+      const MmmRollSprings *s = axle ? &car->springs_rear : &car->springs_front;
+      int stride = MMM_SETUP_KEY_SPRINGS_REAR - MMM_SETUP_KEY_SPRINGS_FRONT;
+#define MMM_SPRING_KEY(NAME) ((MmmSetupKey)(MMM_SETUP_KEY_SPRINGS_FRONT_##NAME + axle * stride))
+      if (l->marks.line[MMM_SPRING_KEY (RATE)] == 0)
+        return mmm_setup_loader_missing (l, MMM_SPRING_KEY (RATE), "");
+      if (s->arb_diameter_m > 0)
+        {
+          if (s->arb_rate_n_per_m != 0)
+            return mmm_setup_loader_fail (l, MMM_ERROR_RANGE, MMM_SPRING_KEY (ARB_RATE),
+                                          MMM_SPRING_KEY (ARB_RATE),
+                                          "give the bar's rate or its geometry "
+                                          "(arb_diameter_mm), not both");
+          MmmSetupKey needed[2] = { MMM_SPRING_KEY (ARB_LENGTH), MMM_SPRING_KEY (ARB_ARM) };
+          for (int n = 0; n < 2; n++)
+            if (!(*mmm_setup_key_number (l->setup, needed[n]) > 0))
+              return mmm_setup_loader_fail (l, MMM_ERROR_RANGE, needed[n], needed[n],
+                                            "a bar given by its diameter needs a torsion length "
+                                            "and an arm length greater than 0");
+          if (!(s->arb_inner_diameter_m < s->arb_diameter_m))
+            return mmm_setup_loader_fail (l, MMM_ERROR_RANGE, MMM_SPRING_KEY (ARB_INNER),
+                                          MMM_SPRING_KEY (ARB_INNER),
+                                          "the bore must be smaller than the bar's diameter");
+        }
+#undef MMM_SPRING_KEY
+    }
+  mmm_roll_springs_update (l->setup);
+  return MMM_OK;
+}
+
 /* Required keys, the keys each tyre model needs, and the defaults that depend
    on other keys. */
 static MmmStatus
 mmm_setup_loader_complete (MmmSetupLoader *l)
 {
+  /* Sections of the other vehicle type first (a car file marked sidecar is
+     better told so than asked for the sidecar's keys), then the sidecar's
+     conditional keys and defaults (mmm-setup-sidecar.c). */
+  MmmStatus status = mmm_setup_sidecar_complete (l->setup, &l->marks, l->error);
+  if (status != MMM_OK)
+    return status;
   for (int k = 0; k < MMM_SETUP_KEY_COUNT; k++)
     {
       const MmmSetupKeyInfo *info = mmm_setup_key_info ((MmmSetupKey)k);
       MmmSetupKey parent = mmm_setup_section_key (info->parent);
       bool parent_given = parent == MMM_SETUP_KEY_COUNT || l->marks.line[parent] != 0;
-      if (info->required && parent_given && l->marks.line[k] == 0)
+      if (info->required && parent_given && l->marks.line[k] == 0
+          && mmm_setup_key_applies ((MmmSetupKey)k, l->setup->vehicle_type))
         return mmm_setup_loader_missing (l, (MmmSetupKey)k, "");
     }
-  for (int axle = 0; axle < 2; axle++)
+  for (int axle = 0; axle < 2 && l->setup->vehicle_type == MMM_VEHICLE_CAR; axle++)
     {
       const MmmTyreSpec *tyre = axle ? &l->setup->car.tyre_rear : &l->setup->car.tyre_front;
       bool mf61 = tyre->model == MMM_TYRE_MODEL_MF61;
@@ -88,6 +154,13 @@ mmm_setup_loader_complete (MmmSetupLoader *l)
         return mmm_setup_loader_missing (l, needed,
                                          mf61 ? " (an mf61 tyre is read from a .tir file)"
                                               : " (a linear tyre needs its cornering stiffness)");
+    }
+
+  if (l->setup->vehicle_type == MMM_VEHICLE_CAR)
+    {
+      status = mmm_setup_loader_roll (l);
+      if (status != MMM_OK)
+        return status;
     }
 
   /* The right wheel mirrors the left unless given (MODEL.md §4). */
@@ -153,6 +226,27 @@ mmm_setup_loader_tyre (MmmSetupLoader *l, MmmTyreSpec *tyre, MmmSetupKey file_ke
                                 tyre->tir_file, detail);
 }
 
+/* The sidecar's three tyres; a file shared by several wheels is read once. */
+static MmmStatus
+mmm_setup_loader_sidecar_tyres (MmmSetupLoader *l)
+{
+  MmmSidecarParams *p = &l->setup->sidecar;
+  MmmTyreSpec *tyres[3] = { &p->front.tyre, &p->rear.tyre, &p->side.tyre };
+  MmmStatus status = MMM_OK;
+  for (int w = 0; w < 3 && status == MMM_OK; w++)
+    {
+      const MmmTyreSpec *other = NULL;
+      for (int v = 0; v < w; v++)
+        if (strcmp (tyres[v]->tir_file, tyres[w]->tir_file) == 0)
+          other = tyres[v];
+      status = mmm_setup_loader_tyre (
+          l, tyres[w],
+          (MmmSetupKey)(MMM_SETUP_KEY_SC_TYRE_FRONT_TIR_FILE + w * MMM_SETUP_SC_WHEEL_KEY_STRIDE),
+          other);
+    }
+  return status;
+}
+
 static MmmStatus
 mmm_setup_loader_run (void *data)
 {
@@ -161,7 +255,8 @@ mmm_setup_loader_run (void *data)
       = mmm_setup_read_yaml (l->text, l->length, l->name, l->setup, &l->marks, l->error);
   if (status == MMM_OK)
     status = mmm_setup_loader_complete (l);
-  /* A sidecar's tyres are not in the format yet: validation says so. */
+  if (status == MMM_OK && l->setup->vehicle_type == MMM_VEHICLE_SIDECAR)
+    status = mmm_setup_loader_sidecar_tyres (l);
   if (status == MMM_OK && l->setup->vehicle_type == MMM_VEHICLE_CAR)
     status = mmm_setup_loader_tyre (l, &l->setup->car.tyre_front, MMM_SETUP_KEY_TYRE_FRONT_TIR_FILE,
                                     NULL);

@@ -20,6 +20,9 @@ mmm_setup_unit_to_si (MmmSetupUnit unit, double file_value)
     case MMM_SETUP_UNIT_KPH: return file_value / 3.6;
     case MMM_SETUP_UNIT_KPA: return file_value * 1000.0;
     case MMM_SETUP_UNIT_NM_PER_DEG: return file_value * (180.0 / M_PI);
+    case MMM_SETUP_UNIT_N_PER_MM: return file_value * 1000.0;
+    case MMM_SETUP_UNIT_MM: return file_value / 1000.0;
+    case MMM_SETUP_UNIT_GPA: return file_value * 1e9;
     }
   return file_value;
 }
@@ -34,6 +37,9 @@ mmm_setup_unit_from_si (MmmSetupUnit unit, double si_value)
     case MMM_SETUP_UNIT_KPH: return si_value * 3.6;
     case MMM_SETUP_UNIT_KPA: return si_value / 1000.0;
     case MMM_SETUP_UNIT_NM_PER_DEG: return si_value * (M_PI / 180.0);
+    case MMM_SETUP_UNIT_N_PER_MM: return si_value / 1000.0;
+    case MMM_SETUP_UNIT_MM: return si_value * 1000.0;
+    case MMM_SETUP_UNIT_GPA: return si_value / 1e9;
     }
   return si_value;
 }
@@ -48,6 +54,9 @@ mmm_setup_unit_name (MmmSetupUnit unit)
     case MMM_SETUP_UNIT_KPH: return " km/h";
     case MMM_SETUP_UNIT_KPA: return " kPa";
     case MMM_SETUP_UNIT_NM_PER_DEG: return " N·m/deg";
+    case MMM_SETUP_UNIT_N_PER_MM: return " N/mm";
+    case MMM_SETUP_UNIT_MM: return " mm";
+    case MMM_SETUP_UNIT_GPA: return " GPa";
     }
   return "";
 }

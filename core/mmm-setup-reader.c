@@ -8,7 +8,6 @@
 #include "mmm-setup-schema.h"
 #include "mmm-setup-yaml.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -224,6 +223,11 @@ mmm_setup_reader_scalar (MmmSetupReader *r, MmmSetupKey key, const yaml_event_t 
     case MMM_SETUP_KIND_NUMBER:
       {
         double x;
+        if (key == MMM_SETUP_KEY_RELAXATION && s.plain && strcmp (s.text, "auto") == 0)
+          {
+            r->setup->simulation.relaxation_auto = true; /* mmm-auto-range.h */
+            return MMM_OK;
+          }
         if (!s.plain)
           return mmm_setup_reader_fail (r, MMM_ERROR_TYPE, mark, path,
                                         "expected a number, found the quoted text '%s'", s.text);
@@ -316,6 +320,17 @@ mmm_setup_reader_value (MmmSetupReader *r, MmmSetupKey key)
         status = mmm_setup_reader_mapping (r, info->opens);
       else if (event.type == YAML_SCALAR_EVENT && mmm_setup_scalar_of (&event).null)
         status = MMM_OK; /* "drive:" with nothing under it: an empty section */
+      else if (event.type == YAML_SCALAR_EVENT
+               && (key == MMM_SETUP_KEY_DELTA || key == MMM_SETUP_KEY_BETA)
+               && mmm_setup_scalar_of (&event).plain
+               && strcmp ((const char *)event.data.scalar.value, "auto") == 0)
+        {
+          /* Chosen by a pre-scan before the run (mmm-auto-range.h). */
+          if (key == MMM_SETUP_KEY_DELTA)
+            r->setup->simulation.delta_auto = true;
+          else
+            r->setup->simulation.beta_auto = true;
+        }
       else if (event.type == YAML_SCALAR_EVENT)
         status = mmm_setup_reader_fail (r, MMM_ERROR_TYPE, &event.start_mark, path,
                                         "expected a mapping of keys under '%s', found the value "

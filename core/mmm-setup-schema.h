@@ -12,6 +12,7 @@
 
 #include "mmm-error.h"
 #include "mmm-setup.h"
+#include "mmm-setup-sidecar-schema.h"
 
 typedef enum
 {
@@ -20,6 +21,9 @@ typedef enum
   MMM_SETUP_SECTION_MASS,
   MMM_SETUP_SECTION_GEOMETRY,
   MMM_SETUP_SECTION_SUSPENSION,
+  MMM_SETUP_SECTION_SPRINGS,
+  MMM_SETUP_SECTION_SPRINGS_FRONT,
+  MMM_SETUP_SECTION_SPRINGS_REAR,
   MMM_SETUP_SECTION_STEERING,
   MMM_SETUP_SECTION_ALIGNMENT,
   MMM_SETUP_SECTION_CAMBER,
@@ -28,6 +32,7 @@ typedef enum
   MMM_SETUP_SECTION_TYRES,
   MMM_SETUP_SECTION_TYRE_FRONT,
   MMM_SETUP_SECTION_TYRE_REAR,
+  MMM_SETUP_SIDECAR_SECTIONS,
   MMM_SETUP_SECTION_SIMULATION,
   MMM_SETUP_SECTION_DELTA,
   MMM_SETUP_SECTION_BETA,
@@ -60,6 +65,18 @@ typedef enum
   MMM_SETUP_KEY_ROLL_CENTRE_REAR,
   MMM_SETUP_KEY_ROLL_STIFFNESS_FRONT,
   MMM_SETUP_KEY_ROLL_STIFFNESS_REAR,
+  MMM_SETUP_KEY_ROLL_STIFFNESS_FROM,
+  MMM_SETUP_KEY_SPRINGS,
+#define MMM_SETUP_SPRING_KEYS(AXLE)                                                                \
+  MMM_SETUP_KEY_SPRINGS_##AXLE, MMM_SETUP_KEY_SPRINGS_##AXLE##_RATE,                               \
+      MMM_SETUP_KEY_SPRINGS_##AXLE##_MOTION_RATIO, MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_RATE,        \
+      MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_DIAMETER, MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_INNER,       \
+      MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_LENGTH, MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_SHEAR,         \
+      MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_ARM, MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_MOTION_RATIO,     \
+      MMM_SETUP_KEY_SPRINGS_##AXLE##_TYRE_RATE
+  MMM_SETUP_SPRING_KEYS (FRONT),
+  MMM_SETUP_SPRING_KEYS (REAR),
+#undef MMM_SETUP_SPRING_KEYS
   MMM_SETUP_KEY_STEERING,
   MMM_SETUP_KEY_STEERING_MODE,
   MMM_SETUP_KEY_STEER_LEFT_C1,
@@ -101,6 +118,7 @@ typedef enum
   MMM_SETUP_TYRE_KEYS (FRONT),
   MMM_SETUP_TYRE_KEYS (REAR),
 #undef MMM_SETUP_TYRE_KEYS
+  MMM_SETUP_SIDECAR_KEYS,
   MMM_SETUP_KEY_SIMULATION,
   MMM_SETUP_KEY_SPEED,
   MMM_SETUP_KEY_DELTA,
@@ -141,6 +159,9 @@ typedef enum
   MMM_SETUP_UNIT_KPH,        /* km/h in the file, m/s inside */
   MMM_SETUP_UNIT_KPA,        /* kPa in the file, Pa inside */
   MMM_SETUP_UNIT_NM_PER_DEG, /* N·m/deg in the file, N·m/rad inside */
+  MMM_SETUP_UNIT_N_PER_MM,   /* N/mm in the file, N/m inside */
+  MMM_SETUP_UNIT_MM,         /* mm in the file, m inside */
+  MMM_SETUP_UNIT_GPA,        /* GPa in the file, Pa inside */
 } MmmSetupUnit;
 
 /* Valid values, checked in file units. */
@@ -251,3 +272,24 @@ MmmStatus mmm_setup_validate_marked (const MmmSetup *setup, const MmmSetupMarks 
 /* Runs fn with the C locale for numbers in this thread (strtod, snprintf),
  * so files read and write "0.47" whatever LC_NUMERIC the GUI set. */
 MmmStatus mmm_setup_with_c_locale (MmmStatus (*fn) (void *data), void *data, MmmError *error);
+
+/* The vehicle type a key belongs to (mmm-setup-sidecar.c): the car's sections
+ * are read, checked and written for cars only, the sidecar's for sidecars. */
+bool mmm_setup_key_applies (MmmSetupKey key, MmmVehicleType type);
+
+/* Whether a sidecar key matters for this setup (a linear tyre's stiffness on
+ * an MF6.1 tyre does not, nor the corner weights when the CG is given): 1 or
+ * 0, -1 when key is not one whose use depends on others. */
+int mmm_setup_sidecar_key_used (const MmmSetup *setup, MmmSetupKey key);
+
+/* After reading a sidecar: the keys each mass input and tyre model needs, and
+ * the defaults that depend on other keys (the passenger's turn positions are
+ * the rest position unless given). Errors carry the marks' file and line. */
+MmmStatus mmm_setup_sidecar_complete (MmmSetup *setup, const MmmSetupMarks *marks,
+                                      MmmError *error);
+
+/* The sidecar's consistency (MODEL.md §10: wheels not in a line, the CG
+ * inside the wheel triangle, the passenger within the vehicle, tyres read),
+ * each error at the line of its key when marks is not NULL. */
+MmmStatus mmm_setup_sidecar_validate (const MmmSetup *setup, const MmmSetupMarks *marks,
+                                      MmmError *error);

@@ -115,6 +115,9 @@ mmm_setup_validate_keys (MmmSetupValidator *v)
       MmmSetupKey key = (MmmSetupKey)k;
       const MmmSetupKeyInfo *info = mmm_setup_key_info (key);
       const char *requirement = NULL;
+      /* The other vehicle type's keys hold mmm_setup_init's zeros. */
+      if (!mmm_setup_key_applies (key, v->setup->vehicle_type))
+        continue;
       switch (info->kind)
         {
         case MMM_SETUP_KIND_NUMBER:
@@ -255,11 +258,16 @@ MmmStatus
 mmm_setup_validate_marked (const MmmSetup *setup, const MmmSetupMarks *marks, MmmError *error)
 {
   MmmSetupValidator v = { setup, marks, error };
-  if (setup->vehicle_type != MMM_VEHICLE_CAR)
-    return mmm_setup_validator_fail (&v, MMM_ERROR_UNSUPPORTED, MMM_SETUP_KEY_VEHICLE_TYPE,
-                                     "only 'car' setups are supported so far (the sidecar's "
-                                     "parameters, MODEL.md §10, are not in the format yet)");
   MmmStatus status = mmm_setup_validate_keys (&v);
+  if (setup->vehicle_type == MMM_VEHICLE_SIDECAR)
+    {
+      /* MODEL.md §10 (mmm-setup-sidecar.c) */
+      if (status == MMM_OK)
+        status = mmm_setup_sidecar_validate (setup, marks, error);
+      if (status == MMM_OK)
+        status = mmm_setup_validate_grid (&v);
+      return status;
+    }
   if (status == MMM_OK)
     status = mmm_setup_validate_roll (&v);
   if (status == MMM_OK)

@@ -40,7 +40,8 @@ typedef struct
   const MmmSetup *setup;
   MmmSetup defaults;
   MmmError *error;
-  MmmStatus status; /* first failure that is not the emitter's */
+  MmmStatus status; /* first failure */
+  MmmSetupKey key;  /* key being written, for messages */
 } MmmSetupWriter;
 
 static int
@@ -76,9 +77,18 @@ mmm_setup_writer_emit (MmmSetupWriter *w, yaml_event_t *event, int initialized)
     }
   if (!initialized || !yaml_emitter_emit (&w->emitter, event))
     {
-      const char *problem = w->emitter.problem != NULL ? w->emitter.problem : "out of memory";
-      w->status = mmm_error_set (w->error, MMM_ERROR_NOMEM, NULL, 0, 0, NULL,
-                                 "cannot write the setup: %s", problem);
+      /* An event that cannot be built holds text that is not UTF-8 (libyaml
+         checks it); the emitter fails on memory, or on text it cannot write. */
+      char path[MMM_ERROR_FIELD_MAX];
+      mmm_setup_key_path (w->key, path, sizeof path);
+      if (!initialized)
+        w->status = mmm_error_set (w->error, MMM_ERROR_RANGE, NULL, 0, 0, path,
+                                   "is not valid UTF-8 text");
+      else if (w->emitter.error == YAML_EMITTER_ERROR)
+        w->status = mmm_error_set (w->error, MMM_ERROR_RANGE, NULL, 0, 0, path,
+                                   "cannot be written: %s", w->emitter.problem);
+      else
+        w->status = mmm_error_set (w->error, MMM_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
       return false;
     }
   return true;
@@ -180,8 +190,13 @@ mmm_setup_writer_section (MmmSetupWriter *w, MmmSetupSection section, bool flow)
     {
       MmmSetupKey key = (MmmSetupKey)k;
       const MmmSetupKeyInfo *info = mmm_setup_key_info (key);
-      if (info->parent != section)
+      if (info->parent != section || !mmm_setup_key_applies (key, w->setup->vehicle_type))
         continue;
+      /* A section that does not matter (a sidecar's corner weights when its
+         CG is given) would come back with its required keys missing. */
+      if (info->kind == MMM_SETUP_KIND_MAP && !mmm_setup_key_is_used (w->setup, key))
+        continue;
+      w->key = key;
       if (info->kind == MMM_SETUP_KIND_TEXT
           && *(char *const *)((const char *)w->setup + info->offset) == NULL)
         continue;
@@ -191,6 +206,16 @@ mmm_setup_writer_section (MmmSetupWriter *w, MmmSetupSection section, bool flow)
         continue;
       if (!mmm_setup_writer_scalar (w, info->name, YAML_PLAIN_SCALAR_STYLE))
         return false;
+      /* Ranges and p_r left to the pre-scan (mmm-auto-range.h). */
+      const MmmSimulation *sim = &w->setup->simulation;
+      if ((key == MMM_SETUP_KEY_DELTA && sim->delta_auto)
+          || (key == MMM_SETUP_KEY_BETA && sim->beta_auto)
+          || (key == MMM_SETUP_KEY_RELAXATION && sim->relaxation_auto))
+        {
+          if (!mmm_setup_writer_scalar (w, "auto", YAML_PLAIN_SCALAR_STYLE))
+            return false;
+          continue;
+        }
       bool written = info->kind == MMM_SETUP_KIND_MAP
                          ? mmm_setup_writer_section (w, info->opens, info->flow)
                          : mmm_setup_writer_value (w, key);
@@ -231,9 +256,6 @@ MmmStatus
 mmm_setup_save_string (const MmmSetup *setup, char **text, MmmError *error)
 {
   *text = NULL;
-  if (setup->vehicle_type != MMM_VEHICLE_CAR)
-    return mmm_error_set (error, MMM_ERROR_UNSUPPORTED, NULL, 0, 0, "vehicle.type",
-                          "only 'car' setups can be saved so far");
   MmmSetupWriter *w = calloc (1, sizeof *w);
   if (w == NULL || !yaml_emitter_initialize (&w->emitter))
     {

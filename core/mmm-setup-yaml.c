@@ -24,6 +24,12 @@ static const MmmSetupEnumName mmm_setup_steering_modes[] = {
   { NULL, 0 },
 };
 
+static const MmmSetupEnumName mmm_setup_roll_sources[] = {
+  { "direct", MMM_ROLL_STIFFNESS_DIRECT },
+  { "springs", MMM_ROLL_STIFFNESS_SPRINGS },
+  { NULL, 0 },
+};
+
 static const MmmSetupEnumName mmm_setup_tyre_models[] = {
   { "mf61", MMM_TYRE_MODEL_MF61 },
   { "linear", MMM_TYRE_MODEL_LINEAR },
@@ -86,6 +92,44 @@ static const MmmSetupEnumName mmm_setup_tyre_mirrors[] = {
       = MMM_SETUP_NUMBER ("rolling_resistance_coefficient", TYRE_##AXLE,                           \
                           MMM_SETUP_TYRE (axle, rolling_resistance_coefficient),                   \
                           .range = MMM_SETUP_RANGE_NON_NEGATIVE)
+
+/* One axle's springs, bar and tyre rate (roll_stiffness_from: springs). */
+#define MMM_SETUP_SPRINGS(axle, field) offsetof (MmmSetup, car.springs_##axle.field)
+#define MMM_SETUP_SPRING_ENTRIES(AXLE, axle)                                                       \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE] = MMM_SETUP_MAP (#axle, SPRINGS, SPRINGS_##AXLE),                 \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_RATE] = MMM_SETUP_NUMBER (                                       \
+      "spring_rate_n_per_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, spring_rate_n_per_m),       \
+      .unit = MMM_SETUP_UNIT_N_PER_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),                     \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_MOTION_RATIO] = MMM_SETUP_NUMBER (                               \
+      "spring_motion_ratio", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, spring_motion_ratio),        \
+      .range = MMM_SETUP_RANGE_POSITIVE),                                                          \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_RATE] = MMM_SETUP_NUMBER (                                   \
+      "arb_rate_n_per_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_rate_n_per_m),             \
+      .unit = MMM_SETUP_UNIT_N_PER_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),                     \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_DIAMETER] = MMM_SETUP_NUMBER (                               \
+      "arb_diameter_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_diameter_m),                 \
+      .unit = MMM_SETUP_UNIT_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),                           \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_INNER] = MMM_SETUP_NUMBER (                                  \
+      "arb_inner_diameter_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_inner_diameter_m),     \
+      .unit = MMM_SETUP_UNIT_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),                           \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_LENGTH] = MMM_SETUP_NUMBER (                                 \
+      "arb_length_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_length_m),                     \
+      .unit = MMM_SETUP_UNIT_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),                           \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_SHEAR] = MMM_SETUP_NUMBER (                                  \
+      "arb_shear_modulus_gpa", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_shear_modulus_pa),     \
+      .unit = MMM_SETUP_UNIT_GPA, .range = MMM_SETUP_RANGE_POSITIVE),                              \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_ARM] = MMM_SETUP_NUMBER (                                    \
+      "arb_arm_length_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_arm_length_m),             \
+      .unit = MMM_SETUP_UNIT_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),                           \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_MOTION_RATIO] = MMM_SETUP_NUMBER (                           \
+      "arb_motion_ratio", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_motion_ratio),              \
+      .range = MMM_SETUP_RANGE_POSITIVE),                                                          \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_TYRE_RATE] = MMM_SETUP_NUMBER (                                  \
+      "tyre_vertical_stiffness_n_per_mm", SPRINGS_##AXLE,                                          \
+      MMM_SETUP_SPRINGS (axle, tyre_vertical_stiffness_n_per_m), .unit = MMM_SETUP_UNIT_N_PER_MM,  \
+      .range = MMM_SETUP_RANGE_NON_NEGATIVE)
+
+#include "mmm-setup-sidecar-table.h"
 
 static const MmmSetupKeyInfo mmm_setup_keys[MMM_SETUP_KEY_COUNT] = {
   [MMM_SETUP_KEY_VERSION] = { .name = "mmm_setup",
@@ -153,10 +197,19 @@ static const MmmSetupKeyInfo mmm_setup_keys[MMM_SETUP_KEY_COUNT] = {
   [MMM_SETUP_KEY_ROLL_STIFFNESS_FRONT] = MMM_SETUP_NUMBER (
       "roll_stiffness_front_nm_per_deg", SUSPENSION,
       MMM_SETUP_CAR (roll_stiffness_front_nm_per_rad), .unit = MMM_SETUP_UNIT_NM_PER_DEG,
-      .range = MMM_SETUP_RANGE_NON_NEGATIVE, .required = true),
+      .range = MMM_SETUP_RANGE_NON_NEGATIVE),
   [MMM_SETUP_KEY_ROLL_STIFFNESS_REAR] = MMM_SETUP_NUMBER (
       "roll_stiffness_rear_nm_per_deg", SUSPENSION, MMM_SETUP_CAR (roll_stiffness_rear_nm_per_rad),
-      .unit = MMM_SETUP_UNIT_NM_PER_DEG, .range = MMM_SETUP_RANGE_NON_NEGATIVE, .required = true),
+      .unit = MMM_SETUP_UNIT_NM_PER_DEG, .range = MMM_SETUP_RANGE_NON_NEGATIVE),
+  /* Required unless roll_stiffness_from is springs (mmm-setup-load.c). */
+  [MMM_SETUP_KEY_ROLL_STIFFNESS_FROM] = { .name = "roll_stiffness_from",
+                                          .parent = MMM_SETUP_SECTION_SUSPENSION,
+                                          .kind = MMM_SETUP_KIND_ENUM,
+                                          .offset = MMM_SETUP_CAR (roll_stiffness_from),
+                                          .names = mmm_setup_roll_sources },
+  [MMM_SETUP_KEY_SPRINGS] = MMM_SETUP_MAP ("springs", SUSPENSION, SPRINGS),
+  MMM_SETUP_SPRING_ENTRIES (FRONT, front),
+  MMM_SETUP_SPRING_ENTRIES (REAR, rear),
 
   [MMM_SETUP_KEY_STEERING] = MMM_SETUP_MAP ("steering", VEHICLE, STEERING),
   [MMM_SETUP_KEY_STEERING_MODE] = { .name = "mode",
@@ -234,6 +287,7 @@ static const MmmSetupKeyInfo mmm_setup_keys[MMM_SETUP_KEY_COUNT] = {
   [MMM_SETUP_KEY_TYRES] = MMM_SETUP_MAP ("tyres", VEHICLE, TYRES, .required = true),
   MMM_SETUP_TYRE_ENTRIES (FRONT, front),
   MMM_SETUP_TYRE_ENTRIES (REAR, rear),
+  MMM_SETUP_SIDECAR_ENTRIES,
 
   [MMM_SETUP_KEY_SIMULATION] = MMM_SETUP_MAP ("simulation", ROOT, SIMULATION),
   [MMM_SETUP_KEY_SPEED]
@@ -407,7 +461,17 @@ mmm_setup_key_int_const (const MmmSetup *setup, MmmSetupKey key)
 bool
 mmm_setup_key_is_used (const MmmSetup *setup, MmmSetupKey key)
 {
+  int sidecar_used = mmm_setup_sidecar_key_used (setup, key);
+  if (sidecar_used >= 0)
+    return sidecar_used;
   const MmmCarParams *car = &setup->car;
+  bool springs = car->roll_stiffness_from == MMM_ROLL_STIFFNESS_SPRINGS;
+  /* Written only when not the default (direct), as older files have no such key. */
+  if (key == MMM_SETUP_KEY_ROLL_STIFFNESS_FROM
+      || (key >= MMM_SETUP_KEY_SPRINGS && key <= MMM_SETUP_KEY_SPRINGS_REAR_TYRE_RATE))
+    return springs;
+  if (key == MMM_SETUP_KEY_ROLL_STIFFNESS_FRONT || key == MMM_SETUP_KEY_ROLL_STIFFNESS_REAR)
+    return !springs;
   if (key >= MMM_SETUP_KEY_TYRE_FRONT_TIR_FILE && key <= MMM_SETUP_KEY_TYRE_REAR_ROLLING_RESISTANCE)
     {
       bool rear = key >= MMM_SETUP_KEY_TYRE_REAR;
@@ -443,6 +507,10 @@ bool
 mmm_setup_key_is_default (const MmmSetup *setup, const MmmSetup *defaults, MmmSetupKey key)
 {
   const MmmSetupKeyInfo *info = &mmm_setup_keys[key];
+  /* Computed from the springs, not written (mmm-roll-springs.h). */
+  if ((key == MMM_SETUP_KEY_ROLL_STIFFNESS_FRONT || key == MMM_SETUP_KEY_ROLL_STIFFNESS_REAR)
+      && setup->car.roll_stiffness_from == MMM_ROLL_STIFFNESS_SPRINGS)
+    return true;
   /* The right wheel mirrors the left unless given (MODEL.md §4). */
   if (key == MMM_SETUP_KEY_STEER_RIGHT_C1)
     return setup->car.steer_right_c1 == setup->car.steer_left_c1;

@@ -26,6 +26,25 @@ mmm_setup_init (MmmSetup *setup)
   car->aero_balance_front = 0.5;
   mmm_setup_init_tyre (&car->tyre_front);
   mmm_setup_init_tyre (&car->tyre_rear);
+  /* Springs and bars (used with roll_stiffness_from: springs): a motion ratio
+     of 1 and a steel bar unless given. */
+  MmmRollSprings *springs[2] = { &car->springs_front, &car->springs_rear };
+  for (int axle = 0; axle < 2; axle++)
+    {
+      springs[axle]->spring_motion_ratio = 1.0;
+      springs[axle]->arb_motion_ratio = 1.0;
+      springs[axle]->arb_shear_modulus_pa = 79.3e9;
+    }
+
+  MmmSidecarParams *sc = &setup->sidecar;
+  sc->handlebar_ratio = 1.0;
+  sc->corner_crew_on_board = true;
+  sc->passenger_shift_g = 1.0;
+  sc->air_density_kg_per_m3 = 1.225;
+  sc->rear_wheel_driven = true;
+  mmm_setup_init_tyre (&sc->front.tyre);
+  mmm_setup_init_tyre (&sc->rear.tyre);
+  mmm_setup_init_tyre (&sc->side.tyre);
 
   /* The seed tool's default grid: 33 x 25 = 825 points at 70 km/h. */
   MmmSimulation *sim = &setup->simulation;

@@ -14,7 +14,7 @@
 
 typedef enum {
   MMM_VEHICLE_CAR = 0, /* four wheels, MODEL.md §3-§8 */
-  MMM_VEHICLE_SIDECAR, /* three wheels, MODEL.md §10 (its parameters arrive with that issue) */
+  MMM_VEHICLE_SIDECAR, /* three wheels, MODEL.md §10: MmmSidecarParams */
 } MmmVehicleType;
 
 typedef enum {
@@ -50,6 +50,29 @@ typedef enum {
   MMM_STEERING_RATIO_ACKERMANN, /* steering ratio tau and Ackermann factor epsilon */
 } MmmSteeringMode;
 
+/* Where a car's roll stiffness K_phi comes from (docs/setup-format.md). */
+typedef enum {
+  MMM_ROLL_STIFFNESS_DIRECT = 0, /* roll_stiffness_*_nm_per_deg as given */
+  MMM_ROLL_STIFFNESS_SPRINGS,    /* from each axle's MmmRollSprings (mmm-roll-springs.h) */
+} MmmRollStiffnessSource;
+
+/* One axle's springs, anti-roll bar and tyres, SI (the YAML gives N/mm, mm,
+ * GPa). Per corner unless said otherwise. */
+typedef struct {
+  double spring_rate_n_per_m;      /* k_s of one corner's spring */
+  double spring_motion_ratio;      /* MR_s: spring travel per wheel travel, default 1 */
+  double arb_rate_n_per_m;         /* k_bar at each drop link, links moving equal and opposite
+                                      (roll); 0 = no bar, or its geometry below */
+  double arb_diameter_m;           /* > 0: k_bar from the bar's geometry instead */
+  double arb_inner_diameter_m;     /* bore of a tubular bar, 0 = solid */
+  double arb_length_m;             /* torsion length between the arms */
+  double arb_shear_modulus_pa;     /* G, default 79.3 GPa (steel) */
+  double arb_arm_length_m;         /* lever from the bar's axis to the link: the blade or
+                                      arm position in use */
+  double arb_motion_ratio;         /* MR_bar: link travel per wheel travel, default 1 */
+  double tyre_vertical_stiffness_n_per_m; /* k_t of one tyre, in series; 0 = rigid */
+} MmmRollSprings;
+
 /* The four-wheel car, MODEL.md §4-§8. */
 typedef struct {
   /* Mass and CG */
@@ -72,6 +95,11 @@ typedef struct {
   double roll_centre_height_rear_m;  /* z_rr */
   double roll_stiffness_front_nm_per_rad; /* K_phi_f (the YAML gives N·m/deg) */
   double roll_stiffness_rear_nm_per_rad;  /* K_phi_r */
+  /* SPRINGS: the two K_phi above are computed from these on load and when a
+   * study sets a spring value (mmm_roll_springs_update). */
+  MmmRollStiffnessSource roll_stiffness_from;
+  MmmRollSprings springs_front;
+  MmmRollSprings springs_rear;
 
   /* Steering, MODEL.md §4 (degrees in, degrees out for the quadratic). */
   MmmSteeringMode steering_mode;
@@ -112,6 +140,75 @@ typedef struct {
   MmmTyreSpec tyre_rear;
 } MmmCarParams;
 
+/* One wheel of the sidecar (MODEL.md §10). Positions are in the chassis
+ * frame: a fixed frame of the user's choice on the ground plane (x forward,
+ * y left, z up; the bundled setup puts its origin at the rear contact patch). */
+typedef struct {
+  double x_m;                  /* contact patch, forward */
+  double y_m;                  /* contact patch, left */
+  double static_toe_rad;       /* toe-in positive (MODEL.md §3; YAML: deg) */
+  double static_camber_rad;    /* vehicle camber, negative = top toward the CG's centreline */
+  double roll_camber_c1;       /* Δγ_v = c1 φ + c2 φ² of this wheel, deg per deg of roll; */
+  double roll_camber_c2;       /* 1/deg; not mirrored (a wheel rigid with the body: c1 = -1
+                                  on the left of the CG, +1 on the right) */
+  MmmTyreSpec tyre;            /* linear stiffnesses per wheel */
+} MmmSidecarWheel;
+
+/* How the sidecar's own mass and CG are given. */
+typedef enum {
+  MMM_SIDECAR_MASS_CG = 0,         /* vehicle_mass_kg at (vehicle_cg_x_m, vehicle_cg_y_m) */
+  MMM_SIDECAR_MASS_CORNER_WEIGHTS, /* from the front, rear and side scale readings */
+} MmmSidecarMassInput;
+
+/* The racing sidecar, MODEL.md §10: three wheels (front steered through the
+ * handlebar, rear driven, side wheel rigid), the vehicle with its driver and a
+ * passenger who moves with lateral acceleration. The GUI panel edits this
+ * struct; mmm_sidecar_model_init (mmm-sidecar-model.h) checks it. */
+typedef struct {
+  MmmSidecarWheel front;           /* steered: road-wheel angle = handlebar_ratio x input */
+  MmmSidecarWheel rear;            /* driven when rear_wheel_driven */
+  MmmSidecarWheel side;            /* either side of the vehicle */
+  double handlebar_ratio;          /* road-wheel deg per handlebar deg, > 0, default 1 */
+
+  /* The vehicle with the driver (m_v at x_v, y_v, h_v), chassis frame. */
+  MmmSidecarMassInput mass_input;
+  double vehicle_mass_kg;          /* MASS_CG: m_v, with the driver */
+  double vehicle_cg_x_m;           /* MASS_CG: x_v */
+  double vehicle_cg_y_m;           /* MASS_CG: y_v */
+  double vehicle_cg_height_m;      /* h_v, with the driver (both inputs) */
+  /* MASS_CORNER_WEIGHTS: scale readings under each wheel (kg). With the crew on
+   * board (driver, and the passenger at rest) the passenger is taken out to
+   * get m_v; without it the driver (below) is added. mmm_sidecar_cg_from_corner_weights. */
+  double corner_front_kg;
+  double corner_rear_kg;
+  double corner_side_kg;
+  bool corner_crew_on_board;       /* default true */
+  double driver_mass_kg;           /* crew not on board: the driver added to the weighed mass */
+  double driver_x_m;
+  double driver_y_m;
+  double yaw_inertia_kgm2;         /* I_zz of the whole, 0 when not given */
+
+  /* The passenger, a point mass at x_p whose (y, z) move from rest towards the
+   * left-turn (Ay > 0) or right-turn position, fully there at |Ay| >= shift. */
+  double passenger_mass_kg;        /* m_p >= 0 */
+  double passenger_x_m;
+  double passenger_rest_y_m, passenger_rest_z_m;
+  double passenger_left_y_m, passenger_left_z_m;
+  double passenger_right_y_m, passenger_right_z_m;
+  double passenger_shift_g;        /* Ay_shift in g, > 0 */
+  bool passenger_fixed;            /* true: stays at rest */
+
+  double roll_gradient_deg_per_g;  /* body roll per g (positive lifts the left side), default 0 */
+
+  /* Aero and drive (MODEL.md §8), centre of pressure in the chassis frame. */
+  double air_density_kg_per_m3;    /* rho, default 1.225 */
+  double downforce_cla_m2;         /* ClA, positive = downforce */
+  double drag_cda_m2;              /* CdA */
+  double cp_x_m;                   /* centre of pressure of downforce and drag */
+  double cp_y_m;
+  bool rear_wheel_driven;          /* default true; false = free rolling (tests) */
+} MmmSidecarParams;
+
 /* Simulation settings of one run at constant speed. */
 typedef struct {
   double speed_mps;               /* V > 0 (the YAML gives km/h) */
@@ -125,6 +222,11 @@ typedef struct {
   double tolerance_mps2;          /* |Ay_calc - Ay| at convergence, default 1e-6 */
   int max_iterations;             /* per point, default 200 */
   bool use_tyre_limits;           /* clamp tyre inputs to the .tir ranges (default off) */
+  /* "auto" in the YAML (mmm-auto-range.h): the δ or β range, or p_r, is chosen
+   * by a coarse pre-scan before the run; the values above are then replaced. */
+  bool delta_auto;
+  bool beta_auto;
+  bool relaxation_auto;
 } MmmSimulation;
 
 typedef struct {
@@ -132,7 +234,8 @@ typedef struct {
   char *notes;                    /* free text, owned, may be NULL */
   char path[1024];                /* file it was read from, "" if none */
   MmmVehicleType vehicle_type;
-  MmmCarParams car;
+  MmmCarParams car;          /* vehicle_type CAR */
+  MmmSidecarParams sidecar;  /* vehicle_type SIDECAR */
   MmmSimulation simulation;
 } MmmSetup;
 

@@ -24,10 +24,15 @@ enum
   MMM_POINT_NOT_CONVERGED = 1u << 4,     /* no fixed point within tolerance */
   MMM_POINT_BRACKETED = 1u << 5,         /* found by the bracketing fallback */
   MMM_POINT_OUTSIDE_GRID = 1u << 6,      /* steady-state line: β outside the grid's range */
+  /* With drive (MODEL.md §8): a driven wheel carries no load or the driven
+   * tyres cannot deliver the force that holds the speed. Invalid, like a
+   * rollover. */
+  MMM_POINT_NO_DRIVE = 1u << 7,
 };
 
 /* One wheel at a solved point. Forces in the wheel's axes (x along its heading,
- * y left), as the tyre gives them. */
+ * y left), as the tyre gives them; with drive, fx_n is the wheel's whole
+ * longitudinal force (the tyre's Fx at kappa plus its rolling resistance). */
 typedef struct
 {
   double fz_n;   /* vertical load, >= 0 */
@@ -36,6 +41,7 @@ typedef struct
   double fx_n;
   double fy_n;
   double mz_nm;
+  double kappa;     /* longitudinal slip, 0 unless driven (MODEL.md §8) */
   double delta_deg; /* road-wheel angle with toe */
   bool lifted;
   unsigned out_of_range; /* MMM_MF61_OUT_OF_RANGE_* bits */
@@ -59,7 +65,8 @@ typedef struct
   MmmWheelResult wheels[MMM_MAX_WHEELS];
 } MmmPoint;
 
-/* A point counts for KPIs when it converged and is not a rollover. */
+/* A point counts for KPIs when it converged, is not a rollover (or tip-over)
+ * and, with drive, holds its speed (no MMM_POINT_NO_DRIVE). */
 bool mmm_point_is_valid (const MmmPoint *point);
 
 typedef enum

@@ -1,6 +1,8 @@
 /* The steady-state line by continuation in δ, MODEL.md §11. */
 #include "mmm-steady-state.h"
 
+#include "mmm-sidecar-trim.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -304,12 +306,24 @@ mmm_steady_state_solve (const MmmSolver *solver, const MmmSimulation *sim,
   double step = fmin (0.5, sim->delta_step_deg / 5);
   long evaluations = 0;
 
-  /* The straight-line trim: δ = 0 (clamped into the range) and the N = 0 root
-   * nearest β = 0 (exactly 0 for a symmetric car). */
-  double delta0 = fmin (fmax (0.0, sim->delta_min_deg), sim->delta_max_deg);
+  /* The straight-line trim: for a car δ = 0 (clamped into the range) and the
+   * N = 0 root nearest β = 0 (exactly 0 for a symmetric car); a sidecar runs
+   * straight only at its own (δ, β) with Ay = N = 0 (MODEL.md §10). */
+  double delta0 = 0.0, beta0 = 0.0;
+  if (solver->model->type == MMM_VEHICLE_SIDECAR)
+    {
+      MmmSidecarTrim trim0;
+      mmm_sidecar_trim_solve (solver, &trim0);
+      if (!trim0.available)
+        return mmm_error_set (error, MMM_ERROR_NUMERIC, NULL, 0, 0, NULL,
+                              "no straight-line trim: %s", trim0.reason);
+      delta0 = trim0.delta_deg;
+      beta0 = trim0.beta_deg;
+    }
+  delta0 = fmin (fmax (delta0, sim->delta_min_deg), sim->delta_max_deg);
   MmmPoint root;
   int ev = 0;
-  bool found = mmm_steady_state_find_root (solver, delta0, 0.0, 0.0, 5.0, NULL, &root, &ev);
+  bool found = mmm_steady_state_find_root (solver, delta0, beta0, 0.0, 5.0, NULL, &root, &ev);
   evaluations += ev;
   MmmSteadyStatePoint trim;
   if (found)

@@ -75,33 +75,74 @@ void
 mmm_tyre_adapter_eval (const MmmTyreAdapter *adapter, double fz_n, double alpha_v_rad,
                        double gamma_v_rad, double vcx_mps, MmmTyreForces *forces)
 {
+  mmm_tyre_adapter_eval_slip (adapter, fz_n, 0.0, alpha_v_rad, gamma_v_rad, vcx_mps, forces);
+}
+
+static void
+mmm_tyre_adapter_input (const MmmTyreAdapter *adapter, double fz_n, double kappa,
+                        double alpha_v_rad, double gamma_v_rad, double vcx_mps, MmmMf61Input *in)
+{
+  *in = (MmmMf61Input){
+    .fz_n = fz_n,
+    .kappa = kappa,
+    .alpha_rad = -alpha_v_rad,
+    .gamma_rad = mmm_tyre_adapter_inclination (adapter, gamma_v_rad),
+    .phit_per_m = 0.0,
+    .vx_mps = vcx_mps,
+    .pressure_pa = adapter->pressure_pa,
+  };
+}
+
+double
+mmm_tyre_adapter_rolling_resistance (const MmmTyreAdapter *adapter, double fz_n,
+                                     const MmmTyreForces *forces)
+{
+  if (!(fz_n > 0))
+    return 0.0;
+  if (adapter->kind == MMM_TYRE_MODEL_LINEAR)
+    return -adapter->c_rr * fz_n;
+  return forces->my_nm / adapter->mf61.r0_m;
+}
+
+double
+mmm_tyre_adapter_slip_stiffness (const MmmTyreAdapter *adapter, double fz_n, double alpha_v_rad,
+                                 double gamma_v_rad, double vcx_mps)
+{
+  if (adapter->kind == MMM_TYRE_MODEL_LINEAR)
+    return adapter->c_kappa_n;
+  MmmMf61Input in;
+  mmm_tyre_adapter_input (adapter, fz_n, 0.0, alpha_v_rad, gamma_v_rad, vcx_mps, &in);
+  MmmMf61Output out;
+  mmm_mf61_eval (&adapter->mf61, &in, &adapter->options, &out);
+  return out.kxk_n;
+}
+
+void
+mmm_tyre_adapter_eval_slip (const MmmTyreAdapter *adapter, double fz_n, double kappa,
+                            double alpha_v_rad, double gamma_v_rad, double vcx_mps,
+                            MmmTyreForces *forces)
+{
   double gamma_iso = mmm_tyre_adapter_inclination (adapter, gamma_v_rad);
   if (adapter->kind == MMM_TYRE_MODEL_LINEAR)
     {
       forces->out_of_range = 0;
       forces->my_nm = 0;
       forces->mz_nm = 0;
-      forces->fx_n = 0; /* C_kappa * kappa with kappa = 0: free rolling */
       if (fz_n <= 0)
         {
+          forces->fx_n = 0;
           forces->fy_n = 0;
           return;
         }
+      forces->fx_n = kappa != 0 ? adapter->c_kappa_n * kappa : 0.0; /* exactly 0 free rolling */
       /* ISO-W: Fy = -C α - Cγ γ with α = -α_v */
       forces->fy_n
           = adapter->c_alpha_n_per_rad * alpha_v_rad - adapter->c_gamma_n_per_rad * gamma_iso;
       return;
     }
 
-  MmmMf61Input in = {
-    .fz_n = fz_n,
-    .kappa = 0.0,
-    .alpha_rad = -alpha_v_rad,
-    .gamma_rad = gamma_iso,
-    .phit_per_m = 0.0,
-    .vx_mps = vcx_mps,
-    .pressure_pa = adapter->pressure_pa,
-  };
+  MmmMf61Input in;
+  mmm_tyre_adapter_input (adapter, fz_n, kappa, alpha_v_rad, gamma_v_rad, vcx_mps, &in);
   MmmMf61Forces out;
   mmm_mf61_eval_forces (&adapter->mf61, &in, &adapter->options, &out);
   forces->fx_n = out.fx_n;

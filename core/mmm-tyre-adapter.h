@@ -60,5 +60,24 @@ MmmStatus mmm_tyre_adapter_init (MmmTyreAdapter *adapter, const MmmTyreSpec *spe
 void mmm_tyre_adapter_eval (const MmmTyreAdapter *adapter, double fz_n, double alpha_v_rad,
                             double gamma_v_rad, double vcx_mps, MmmTyreForces *forces);
 
+/* The same at longitudinal slip kappa (-, positive drives; MF6.1 combined
+ * slip lowers Fy, a linear tyre's Fy = -C α - C_γ γ does not depend on it and
+ * its Fx = C_κ κ). kappa = 0 is bit for bit mmm_tyre_adapter_eval. */
+void mmm_tyre_adapter_eval_slip (const MmmTyreAdapter *adapter, double fz_n, double kappa,
+                                 double alpha_v_rad, double gamma_v_rad, double vcx_mps,
+                                 MmmTyreForces *forces);
+
+/* Rolling resistance (MODEL.md §8) along the wheel's x for forces evaluated
+ * at load fz_n: My / R0 from MF6.1 (negative rolling forwards), -c_rr Fz for
+ * the linear tyre, 0 when fz_n <= 0. N. */
+double mmm_tyre_adapter_rolling_resistance (const MmmTyreAdapter *adapter, double fz_n,
+                                            const MmmTyreForces *forces);
+
+/* Longitudinal slip stiffness dFx/dκ at κ = 0 (N, > 0 for a usable tyre) at
+ * this load, slip angle, camber and speed: C_κ for the linear tyre, K_x,κ
+ * from MF6.1. For a driven wheel's first slip step. */
+double mmm_tyre_adapter_slip_stiffness (const MmmTyreAdapter *adapter, double fz_n,
+                                        double alpha_v_rad, double gamma_v_rad, double vcx_mps);
+
 /* ISO-W inclination the tyre sees for vehicle camber gamma_v_rad on this wheel. */
 double mmm_tyre_adapter_inclination (const MmmTyreAdapter *adapter, double gamma_v_rad);

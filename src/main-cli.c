@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli-plots.h"
 #include "mmm-cli.h"
 #include "mmm-config.h"
 
@@ -14,6 +15,8 @@ typedef struct {
 static const MmmCliCommand mmm_cli_commands[] = {
   { "tyre", mmm_cli_tyre_main, "tyre info|eval|curve FILE.tir ...  inspect and evaluate a .tir file" },
   { "run", mmm_cli_run_main, "run SETUP.yaml [--speed-kph V] [--delta A:S:B] [--beta A:S:B] [--out DIR]  solve a diagram" },
+  { "compare", mmm_cli_compare_main, "compare BASE.yaml VARIANT.yaml... --out DIR [--speed-kph V,...]  overlay runs, KPI deltas" },
+  { "report", mmm_cli_report_main, "report SETUP.yaml --out FILE.pdf [--speed-kph V]  printable PDF report" },
   { "bench", mmm_cli_bench_main, "bench                          time the tyre model and solver" },
 };
 
@@ -46,7 +49,11 @@ main (int argc, char **argv)
     }
   for (size_t i = 0; i < sizeof mmm_cli_commands / sizeof mmm_cli_commands[0]; i++)
     if (strcmp (argv[1], mmm_cli_commands[i].name) == 0)
-      return mmm_cli_commands[i].main (argc - 1, argv + 1);
+      {
+        int status = mmm_cli_commands[i].main (argc - 1, argv + 1);
+        mmm_cli_plot_release_fonts ();
+        return status;
+      }
   fprintf (stderr, "mmm-cli: unknown command '%s'\n\n", argv[1]);
   mmm_cli_print_usage (stderr);
   return 2;

@@ -1,10 +1,12 @@
 /* mmm-cli bench, solver part: the seed tool's default grid and a fine grid on
- * the bundled car, timed on the calling thread. */
+ * the bundled car, timed on the calling thread, and the fine grid on two
+ * threads (cli-parallel.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "cli-parallel.h"
 #include "mmm-cli.h"
 #include "mmm-data-path.h"
 #include "mmm-grid.h"
@@ -66,10 +68,11 @@ mmm_cli_bench_car (MmmSetup *setup, MmmError *error)
   return MMM_OK;
 }
 
-/* Best of `repeats` runs of one grid. */
+/* Best of `repeats` runs of one grid on n_threads threads (1: mmm_grid_run
+ * on the calling thread). */
 static int
 mmm_cli_bench_grid (FILE *out, const char *label, const MmmSolver *solver, const MmmSimulation *sim,
-                    int repeats)
+                    int repeats, int n_threads)
 {
   double best = INFINITY;
   MmmGrid *grid = NULL;
@@ -79,7 +82,7 @@ mmm_cli_bench_grid (FILE *out, const char *label, const MmmSolver *solver, const
       mmm_grid_free (grid);
       grid = NULL;
       double t0 = mmm_cli_bench_now ();
-      if (mmm_grid_run (solver, sim, NULL, &grid, &error) != MMM_OK)
+      if (mmm_cli_parallel_grid_run (solver, sim, NULL, n_threads, &grid, &error) != MMM_OK)
         {
           char buf[2048];
           fprintf (out, "  %s: %s\n", label, mmm_error_format (&error, buf, sizeof buf));
@@ -133,15 +136,18 @@ mmm_cli_bench_solver (FILE *out)
       fprintf (out, "solver benchmark: %s\n", mmm_error_format (&error, buf, sizeof buf));
       goto out;
     }
-  fprintf (out, "solver (%s, %.0f km/h, tolerance %g m/s², one thread):\n", setup.name,
-           setup.simulation.speed_mps * 3.6, setup.simulation.tolerance_mps2);
+  fprintf (out, "solver (%s, %.0f km/h, tolerance %g m/s², one thread unless stated):\n",
+           setup.name, setup.simulation.speed_mps * 3.6, setup.simulation.tolerance_mps2);
   MmmSimulation sim = setup.simulation;
   sim.delta_min_deg = -80, sim.delta_step_deg = 5, sim.delta_max_deg = 80;
   sim.beta_min_deg = -6, sim.beta_step_deg = 0.5, sim.beta_max_deg = 6;
-  status = mmm_cli_bench_grid (out, "seed grid 5° x 0.5°", &solver, &sim, 20);
+  status = mmm_cli_bench_grid (out, "seed grid 5° x 0.5°", &solver, &sim, 20, 1);
   sim.delta_step_deg = 1;
   sim.beta_step_deg = 0.1;
-  status |= mmm_cli_bench_grid (out, "fine grid 1° x 0.1°", &solver, &sim, 3);
+  status |= mmm_cli_bench_grid (out, "fine grid 1° x 0.1°", &solver, &sim, 3, 1);
+  /* The same grid on 2 threads (mmm-cli run --threads): lines are handed out
+   * one at a time, so the speed-up shows what the iso-δ split gives. */
+  status |= mmm_cli_bench_grid (out, "fine grid, 2 threads", &solver, &sim, 3, 2);
 out:
   free (model);
   mmm_setup_clear (&setup);

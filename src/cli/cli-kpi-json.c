@@ -136,6 +136,160 @@ mmm_cli_json_close (FILE *out, int indent)
   fprintf (out, "\n%*s}", indent, "");
 }
 
+/* The seven zones of one turn direction, as members of the object being
+ * written at indent base. */
+static void
+mmm_cli_json_zones (FILE *out, int base, const MmmKpis *k, bool *first)
+{
+  bool f, g;
+  mmm_cli_json_open (out, base, "corner_entry", first);
+  f = true;
+  mmm_cli_json_bool (out, base + 2, "from_grid", k->entry_from_grid, &f);
+  mmm_cli_json_derivatives (out, base + 2, &k->entry, &f);
+  mmm_cli_json_close (out, base);
+
+  mmm_cli_json_open (out, base, "limit", first);
+  f = true;
+  mmm_cli_json_location (out, base + 2, &k->limit, "grip_mps2", "grip_g", "balance_nm",
+                         "balance_cn", &f);
+  mmm_cli_json_derivatives (out, base + 2, &k->limit_derivatives, &f);
+  mmm_cli_json_close (out, base);
+  mmm_cli_json_car_state (out, base, "limit_car_state", &k->limit_state, first);
+
+  mmm_cli_json_open (out, base, "max_steady_state", first);
+  f = true;
+  mmm_cli_json_location (out, base + 2, &k->steady, "ay_mps2", "ay_g", "residual_n_nm",
+                         "residual_cn", &f);
+  mmm_cli_json_value (out, base + 2, "yaw_rate_radps", &k->steady_yaw_rate_radps, &f);
+  mmm_cli_json_value (out, base + 2, "radius_m", &k->steady_radius_m, &f);
+  mmm_cli_json_value (out, base + 2, "stability_index_per_g", &k->steady_stability_index_per_g,
+                      &f);
+  mmm_cli_json_derivatives (out, base + 2, &k->steady_derivatives, &f);
+  mmm_cli_json_open (out, base + 2, "grid_crossing", &f);
+  g = true;
+  mmm_cli_json_key (out, base + 4, "line", &g);
+  mmm_cli_json_string (out, k->crossing.ay_mps2.available
+                                ? (k->crossing_iso_delta ? "iso_delta" : "iso_beta")
+                                : "none");
+  mmm_cli_json_key (out, base + 4, "crossings", &g);
+  fprintf (out, "%d", k->n_crossings);
+  mmm_cli_json_location (out, base + 4, &k->crossing, "ay_interpolated_mps2", "ay_interpolated_g",
+                         "residual_n_nm", "residual_cn", &g);
+  mmm_cli_json_value (out, base + 4, "ay_fresh_mps2", &k->crossing_ay_fresh_mps2, &g);
+  mmm_cli_json_close (out, base + 2);
+  mmm_cli_json_close (out, base);
+  mmm_cli_json_car_state (out, base, "max_steady_state_car_state", &k->steady_state, first);
+
+  mmm_cli_json_open (out, base, "max_yaw_moment", first);
+  f = true;
+  mmm_cli_json_open (out, base + 2, "max", &f);
+  g = true;
+  mmm_cli_json_location (out, base + 4, &k->yaw_max, "ay_mps2", "ay_g", "n_nm", "cn", &g);
+  mmm_cli_json_value (out, base + 4, "yaw_acceleration_radps2", &k->yaw_max_accel_radps2, &g);
+  mmm_cli_json_close (out, base + 2);
+  mmm_cli_json_open (out, base + 2, "min", &f);
+  g = true;
+  mmm_cli_json_location (out, base + 4, &k->yaw_min, "ay_mps2", "ay_g", "n_nm", "cn", &g);
+  mmm_cli_json_value (out, base + 4, "yaw_acceleration_radps2", &k->yaw_min_accel_radps2, &g);
+  mmm_cli_json_close (out, base + 2);
+  mmm_cli_json_close (out, base);
+
+  mmm_cli_json_open (out, base, "ride_and_roll", first);
+  f = true;
+  mmm_cli_json_value (out, base + 2, "roll_gradient_deg_per_g", &k->roll_gradient_deg_per_g, &f);
+  mmm_cli_json_value (out, base + 2, "tlltd_percent", &k->tlltd_percent, &f);
+  mmm_cli_json_value (out, base + 2, "roll_stiffness_front_nm_per_deg",
+                      &k->roll_stiffness_front_nm_per_deg, &f);
+  mmm_cli_json_value (out, base + 2, "roll_stiffness_rear_nm_per_deg", &k->roll_stiffness_rear_nm_per_deg,
+                      &f);
+  mmm_cli_json_value (out, base + 2, "understeer_gradient_road_deg_per_g",
+                      &k->understeer_gradient_road_deg_per_g, &f);
+  mmm_cli_json_value (out, base + 2, "understeer_gradient_steer_deg_per_g",
+                      &k->understeer_gradient_steer_deg_per_g, &f);
+  mmm_cli_json_key (out, base + 2, "understeer_points", &f);
+  fprintf (out, "%d", k->understeer_points);
+  mmm_cli_json_close (out, base);
+}
+
+/* A sidecar: both turn directions with the same zones, their grip ratio,
+ * the straight-line trim and pull, and the tip limits (MODEL.md §10). */
+static void
+mmm_cli_json_sidecar (FILE *out, const MmmSidecarKpis *sk, bool *first)
+{
+  const MmmKpis *sides[2] = { &sk->left, &sk->right };
+  const char *names[2] = { "left", "right" };
+  for (int i = 0; i < 2; i++)
+    {
+      mmm_cli_json_open (out, 2, names[i], first);
+      bool f = true;
+      mmm_cli_json_key (out, 4, "turns", &f);
+      mmm_cli_json_string (out, i == 0 ? "Ay > 0; balance N < 0 is understeer"
+                                       : "Ay < 0; balance N > 0 is understeer");
+      mmm_cli_json_key (out, 4, "balance", &f);
+      const MmmKpiLocation *lim = &sides[i]->limit;
+      mmm_cli_json_string (out, lim->n_nm.available
+                                    ? mmm_kpi_balance_name (i ? MMM_KPI_SIDE_RIGHT
+                                                              : MMM_KPI_SIDE_LEFT,
+                                                            lim->n_nm.value, lim->cn.value)
+                                    : "unknown");
+      mmm_cli_json_zones (out, 4, sides[i], &f);
+      mmm_cli_json_close (out, 2);
+    }
+  mmm_cli_json_open (out, 2, "left_right_grip_ratio", first);
+  bool f = true;
+  mmm_cli_json_value (out, 4, "limit", &sk->grip_ratio_limit, &f);
+  mmm_cli_json_value (out, 4, "max_steady_state", &sk->grip_ratio_steady, &f);
+  mmm_cli_json_close (out, 2);
+
+  const MmmSidecarTrim *t = &sk->trim;
+  mmm_cli_json_open (out, 2, "straight_line_trim", first);
+  f = true;
+  mmm_cli_json_bool (out, 4, "available", t->available, &f);
+  if (!t->available)
+    {
+      mmm_cli_json_key (out, 4, "reason", &f);
+      mmm_cli_json_string (out, t->reason != NULL ? t->reason : "not computed");
+    }
+  else
+    {
+      mmm_cli_json_key (out, 4, "delta_deg", &f);
+      mmm_cli_json_number (out, t->delta_deg);
+      mmm_cli_json_key (out, 4, "beta_deg", &f);
+      mmm_cli_json_number (out, t->beta_deg);
+      mmm_cli_json_key (out, 4, "residual_ay_mps2", &f);
+      mmm_cli_json_number (out, t->ay_mps2);
+      mmm_cli_json_key (out, 4, "residual_n_nm", &f);
+      mmm_cli_json_number (out, t->n_nm);
+    }
+  mmm_cli_json_bool (out, 4, "pull_available", t->pull_available, &f);
+  if (t->pull_available)
+    {
+      mmm_cli_json_key (out, 4, "pull_n_nm", &f);
+      mmm_cli_json_number (out, t->pull_n_nm);
+      mmm_cli_json_key (out, 4, "pull_direction", &f);
+      mmm_cli_json_string (out, t->pull_n_nm > 0 ? "left" : t->pull_n_nm < 0 ? "right" : "none");
+      mmm_cli_json_key (out, 4, "pull_ay_mps2", &f);
+      mmm_cli_json_number (out, t->pull_ay_mps2);
+    }
+  mmm_cli_json_close (out, 2);
+
+  mmm_cli_json_open (out, 2, "tip_limit", first);
+  f = true;
+  for (int i = 0; i < 2; i++)
+    {
+      mmm_cli_json_open (out, 4, i == 0 ? "left_turn" : "right_turn", &f);
+      bool g = true;
+      mmm_cli_json_value (out, 6, "ay_mps2", i ? &sk->tip_limit_right_mps2 : &sk->tip_limit_left_mps2,
+                          &g);
+      mmm_cli_json_value (out, 6, "ay_g", i ? &sk->tip_limit_right_g : &sk->tip_limit_left_g, &g);
+      int wheel = i ? sk->tip_wheel_right : sk->tip_wheel_left;
+      mmm_cli_json_key (out, 6, "lifting_wheel", &g);
+      mmm_cli_json_string (out, wheel >= 0 ? mmm_sidecar_wheel_name (wheel) : "none");
+      mmm_cli_json_close (out, 4);
+    }
+  mmm_cli_json_close (out, 2);
+}
+
 int
 mmm_cli_run_write_kpi_json (FILE *out, const MmmCliRunResult *r)
 {
@@ -148,7 +302,7 @@ mmm_cli_run_write_kpi_json (FILE *out, const MmmCliRunResult *r)
   mmm_cli_json_key (out, 2, "vehicle", &first);
   mmm_cli_json_string (out, r->setup->vehicle_type == MMM_VEHICLE_CAR ? "car" : "sidecar");
   mmm_cli_json_key (out, 2, "side", &first);
-  mmm_cli_json_string (out, "left_turn");
+  mmm_cli_json_string (out, r->sidecar != NULL ? "left_and_right_turns" : "left_turn");
   mmm_cli_json_key (out, 2, "speed_kph", &first);
   mmm_cli_json_number (out, grid->speed_mps * 3.6);
 
@@ -188,70 +342,10 @@ mmm_cli_run_write_kpi_json (FILE *out, const MmmCliRunResult *r)
   fprintf (out, "%ld", grid->total_iterations);
   mmm_cli_json_close (out, 2);
 
-  mmm_cli_json_open (out, 2, "corner_entry", &first);
-  f = true;
-  mmm_cli_json_bool (out, 4, "from_grid", k->entry_from_grid, &f);
-  mmm_cli_json_derivatives (out, 4, &k->entry, &f);
-  mmm_cli_json_close (out, 2);
-
-  mmm_cli_json_open (out, 2, "limit", &first);
-  f = true;
-  mmm_cli_json_location (out, 4, &k->limit, "grip_mps2", "grip_g", "balance_nm", "balance_cn", &f);
-  mmm_cli_json_derivatives (out, 4, &k->limit_derivatives, &f);
-  mmm_cli_json_close (out, 2);
-  mmm_cli_json_car_state (out, 2, "limit_car_state", &k->limit_state, &first);
-
-  mmm_cli_json_open (out, 2, "max_steady_state", &first);
-  f = true;
-  mmm_cli_json_location (out, 4, &k->steady, "ay_mps2", "ay_g", "residual_n_nm", "residual_cn", &f);
-  mmm_cli_json_value (out, 4, "yaw_rate_radps", &k->steady_yaw_rate_radps, &f);
-  mmm_cli_json_value (out, 4, "radius_m", &k->steady_radius_m, &f);
-  mmm_cli_json_value (out, 4, "stability_index_per_g", &k->steady_stability_index_per_g, &f);
-  mmm_cli_json_derivatives (out, 4, &k->steady_derivatives, &f);
-  mmm_cli_json_open (out, 4, "grid_crossing", &f);
-  bool g = true;
-  mmm_cli_json_key (out, 6, "line", &g);
-  mmm_cli_json_string (out, k->crossing.ay_mps2.available
-                                ? (k->crossing_iso_delta ? "iso_delta" : "iso_beta")
-                                : "none");
-  mmm_cli_json_key (out, 6, "crossings", &g);
-  fprintf (out, "%d", k->n_crossings);
-  mmm_cli_json_location (out, 6, &k->crossing, "ay_interpolated_mps2", "ay_interpolated_g",
-                         "residual_n_nm", "residual_cn", &g);
-  mmm_cli_json_value (out, 6, "ay_fresh_mps2", &k->crossing_ay_fresh_mps2, &g);
-  mmm_cli_json_close (out, 4);
-  mmm_cli_json_close (out, 2);
-  mmm_cli_json_car_state (out, 2, "max_steady_state_car_state", &k->steady_state, &first);
-
-  mmm_cli_json_open (out, 2, "max_yaw_moment", &first);
-  f = true;
-  mmm_cli_json_open (out, 4, "max", &f);
-  g = true;
-  mmm_cli_json_location (out, 6, &k->yaw_max, "ay_mps2", "ay_g", "n_nm", "cn", &g);
-  mmm_cli_json_value (out, 6, "yaw_acceleration_radps2", &k->yaw_max_accel_radps2, &g);
-  mmm_cli_json_close (out, 4);
-  mmm_cli_json_open (out, 4, "min", &f);
-  g = true;
-  mmm_cli_json_location (out, 6, &k->yaw_min, "ay_mps2", "ay_g", "n_nm", "cn", &g);
-  mmm_cli_json_value (out, 6, "yaw_acceleration_radps2", &k->yaw_min_accel_radps2, &g);
-  mmm_cli_json_close (out, 4);
-  mmm_cli_json_close (out, 2);
-
-  mmm_cli_json_open (out, 2, "ride_and_roll", &first);
-  f = true;
-  mmm_cli_json_value (out, 4, "roll_gradient_deg_per_g", &k->roll_gradient_deg_per_g, &f);
-  mmm_cli_json_value (out, 4, "tlltd_percent", &k->tlltd_percent, &f);
-  mmm_cli_json_value (out, 4, "roll_stiffness_front_nm_per_deg",
-                      &k->roll_stiffness_front_nm_per_deg, &f);
-  mmm_cli_json_value (out, 4, "roll_stiffness_rear_nm_per_deg", &k->roll_stiffness_rear_nm_per_deg,
-                      &f);
-  mmm_cli_json_value (out, 4, "understeer_gradient_road_deg_per_g",
-                      &k->understeer_gradient_road_deg_per_g, &f);
-  mmm_cli_json_value (out, 4, "understeer_gradient_steer_deg_per_g",
-                      &k->understeer_gradient_steer_deg_per_g, &f);
-  mmm_cli_json_key (out, 4, "understeer_points", &f);
-  fprintf (out, "%d", k->understeer_points);
-  mmm_cli_json_close (out, 2);
+  if (r->sidecar == NULL)
+    mmm_cli_json_zones (out, 2, k, &first);
+  else
+    mmm_cli_json_sidecar (out, r->sidecar, &first);
 
   if (r->line != NULL)
     {

@@ -107,6 +107,11 @@ mmm_cli_table_car_state (FILE *out, const MmmKpiCarState *s)
 void
 mmm_cli_run_print_table (FILE *out, const MmmCliRunResult *r)
 {
+  if (r->sidecar != NULL)
+    {
+      mmm_cli_run_print_sidecar_table (out, r);
+      return;
+    }
   const MmmKpis *k = r->kpis;
   const MmmGrid *g = r->grid;
   int valid = 0;

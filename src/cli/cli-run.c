@@ -6,7 +6,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cli-parallel.h"
+#include "mmm-auto-range.h"
+#include "cli-plots.h"
 #include "cli-run-output.h"
+#include "mmm-adapt-plot.h"
 #include "mmm-cli.h"
 #include "mmm-grid.h"
 #include "mmm-kpi.h"
@@ -37,9 +41,18 @@ static void
 mmm_cli_run_usage (FILE *out)
 {
   fprintf (out, "Usage: mmm-cli run SETUP.yaml [--speed-kph V] [--delta MIN:STEP:MAX]\n"
-                "                  [--beta MIN:STEP:MAX] [--out DIR] [--quiet]\n\n"
+                "                  [--beta MIN:STEP:MAX] [--out DIR] [--quiet]\n"
+                "                  [--plots png,svg,pdf] [--size WxH] [--threads N]\n"
+                "                  [--auto-range]\n\n"
                 "Solves the Milliken Moment Diagram of a setup at one speed, prints its KPIs\n"
-                "and writes DIR/grid.csv, DIR/steady_state.csv and DIR/kpi.json (DIR: out).\n");
+                "and writes DIR/grid.csv, DIR/steady_state.csv and DIR/kpi.json (DIR: out).\n\n"
+                "  --plots FORMATS  also write DIR/mmd, stability_index, delta_ay and beta_ay\n"
+                "                   in each format (png, svg, pdf; comma separated)\n"
+                "  --size WxH       plot size, px for PNG and SVG, pt for PDF (default 1280x800)\n"
+                "  --threads N      solve the grid's iso-steer lines on N threads (default: the\n"
+                "                   processors online; 1 = serial); the result does not change\n"
+                "  --auto-range     choose the delta and beta ranges and the relaxation by a\n"
+                "                   coarse pre-scan (as 'auto' in the setup file)\n");
 }
 
 /* "MIN:STEP:MAX" in degrees. */
@@ -94,7 +107,11 @@ mmm_cli_run_main (int argc, char **argv)
 {
   const char *setup_path = NULL, *out_dir = "out";
   double speed_kph = 0;
-  bool quiet = false, have_delta = false, have_beta = false;
+  bool quiet = false, have_delta = false, have_beta = false, auto_range = false;
+  int n_threads = mmm_cli_parallel_online_cpus ();
+  MmmCliPlotOptions plots;
+  mmm_cli_plot_options_init (&plots);
+  int plot_arg;
   double dmin = 0, dstep = 0, dmax = 0, bmin = 0, bstep = 0, bmax = 0;
   for (int i = 1; i < argc; i++)
     {
@@ -107,6 +124,8 @@ mmm_cli_run_main (int argc, char **argv)
         }
       else if (strcmp (a, "--quiet") == 0)
         quiet = true;
+      else if (strcmp (a, "--auto-range") == 0)
+        auto_range = true;
       else if (strcmp (a, "--speed-kph") == 0 && has_value)
         {
           char *end;
@@ -137,6 +156,23 @@ mmm_cli_run_main (int argc, char **argv)
         }
       else if (strcmp (a, "--out") == 0 && has_value)
         out_dir = argv[++i];
+      else if (strcmp (a, "--threads") == 0 && has_value)
+        {
+          char *end;
+          long t = strtol (argv[++i], &end, 10);
+          if (*end != '\0' || t < 1 || t > MMM_CLI_PARALLEL_MAX_THREADS)
+            {
+              fprintf (stderr, "mmm-cli run: --threads needs a whole number from 1 to %d\n",
+                       MMM_CLI_PARALLEL_MAX_THREADS);
+              return 2;
+            }
+          n_threads = (int)t;
+        }
+      else if ((plot_arg = mmm_cli_plot_option ("mmm-cli run", argc, argv, &i, &plots)) != 0)
+        {
+          if (plot_arg < 0)
+            return 2;
+        }
       else if (a[0] == '-' || setup_path != NULL)
         {
           fprintf (stderr, "mmm-cli run: unexpected argument '%s'\n\n", a);
@@ -164,6 +200,11 @@ mmm_cli_run_main (int argc, char **argv)
     sim->delta_min_deg = dmin, sim->delta_step_deg = dstep, sim->delta_max_deg = dmax;
   if (have_beta)
     sim->beta_min_deg = bmin, sim->beta_step_deg = bstep, sim->beta_max_deg = bmax;
+  /* A range given on the command line wins over 'auto' in the file. */
+  if (have_delta)
+    sim->delta_auto = false;
+  if (have_beta)
+    sim->beta_auto = false;
 
   int status = 1;
   MmmVehicleModel *model = malloc (sizeof *model);
@@ -181,11 +222,29 @@ mmm_cli_run_main (int argc, char **argv)
       status = mmm_cli_run_fail (&error);
       goto out;
     }
+  if (auto_range || mmm_auto_range_wanted (sim))
+    {
+      MmmAutoRange range;
+      if (mmm_auto_range_prepare (&solver, sim, auto_range, &range, &error) != MMM_OK)
+        {
+          status = mmm_cli_run_fail (&error);
+          goto out;
+        }
+      if (!quiet)
+        fprintf (stderr,
+                 "auto range: delta %g:%g:%g deg, beta %g:%g:%g deg, relaxation %.3g "
+                 "(%d pre-scan%s)%s%s\n",
+                 sim->delta_min_deg, sim->delta_step_deg, sim->delta_max_deg, sim->beta_min_deg,
+                 sim->beta_step_deg, sim->beta_max_deg, sim->relaxation, range.scans,
+                 range.scans == 1 ? "" : "s",
+                 range.delta_capped ? "; delta capped: the limit may lie beyond" : "",
+                 range.beta_capped ? "; beta capped: the limit may lie beyond" : "");
+    }
 
   bool show = !quiet && isatty (fileno (stderr));
   MmmCliProgress progress = { "grid", -1 };
   MmmRunOptions options = { show ? mmm_cli_run_progress_cb : NULL, &progress };
-  if (mmm_grid_run (&solver, sim, &options, &grid, &error) != MMM_OK)
+  if (mmm_cli_parallel_grid_run (&solver, sim, &options, n_threads, &grid, &error) != MMM_OK)
     {
       status = mmm_cli_run_fail (&error);
       goto out;
@@ -207,7 +266,17 @@ mmm_cli_run_main (int argc, char **argv)
       goto out;
     }
 
-  MmmCliRunResult result = { &setup, grid, line, &kpis };
+  /* A sidecar has two sides: its zones for each, trim and tip limits. */
+  MmmSidecarKpis sidecar_kpis;
+  if (model->type == MMM_VEHICLE_SIDECAR
+      && mmm_sidecar_kpi_compute (&in, &sidecar_kpis, &error) != MMM_OK)
+    {
+      status = mmm_cli_run_fail (&error);
+      goto out;
+    }
+
+  MmmCliRunResult result = { &setup, grid, line, &kpis,
+                             model->type == MMM_VEHICLE_SIDECAR ? &sidecar_kpis : NULL };
   mmm_cli_run_print_table (stdout, &result);
   if (mkdir (out_dir, 0777) != 0 && errno != EEXIST)
     {
@@ -218,6 +287,20 @@ mmm_cli_run_main (int argc, char **argv)
       || mmm_cli_run_write (out_dir, "steady_state.csv", &result, 1) != 0
       || mmm_cli_run_write (out_dir, "kpi.json", &result, 2) != 0)
     goto out;
+  if (mmm_cli_plot_options_any (&plots))
+    {
+      MmmPlotRun run;
+      if (mmm_plot_run_from_results (grid, line, &kpis, NULL, setup.name, &run, &error) != MMM_OK)
+        {
+          status = mmm_cli_run_fail (&error);
+          goto out;
+        }
+      MmmPlotDiagram diagram = { &run, 1, NULL, NULL };
+      int written = mmm_cli_plot_write_all ("mmm-cli run", out_dir, &diagram, NULL, &plots);
+      mmm_plot_run_free_results (&run);
+      if (written != 0)
+        goto out;
+    }
   status = 0;
 out:
   mmm_steady_state_line_free (line);

@@ -9,6 +9,8 @@
 #include <string.h>
 
 #include "cli-csv.h"
+#include "cli-plots.h"
+#include "cli-tyre-plot.h"
 #include "mmm-cli.h"
 #include "mmm-mf61.h"
 
@@ -17,9 +19,11 @@
 
 static const char mmm_cli_tyre_usage[]
     = "Usage: mmm-cli tyre info FILE.tir\n"
-      "       mmm-cli tyre eval FILE.tir --in POINTS.csv [--out RESULTS.csv] [--limits] [--mirror]\n"
+      "       mmm-cli tyre eval FILE.tir --in POINTS.csv [--out RESULTS.csv] [--limits] "
+      "[--mirror]\n"
       "       mmm-cli tyre curve FILE.tir [--fz N,N,...] [--camber DEG] [--pressure KPA]\n"
       "                          [--out FILE.csv] [--limits] [--mirror]\n"
+      "                          [--plot FILE.png|svg|pdf] [--size WxH]\n"
       "Run 'mmm-cli tyre COMMAND --help' for details.\n";
 
 static const char mmm_cli_tyre_info_help[]
@@ -30,7 +34,8 @@ static const char mmm_cli_tyre_info_help[]
       "out together with the default mmm used for it.\n";
 
 static const char mmm_cli_tyre_eval_help[]
-    = "Usage: mmm-cli tyre eval FILE.tir --in POINTS.csv [--out RESULTS.csv] [--limits] [--mirror]\n\n"
+    = "Usage: mmm-cli tyre eval FILE.tir --in POINTS.csv [--out RESULTS.csv] [--limits] "
+      "[--mirror]\n\n"
       "Evaluates the steady-state MF6.1 model at every row of POINTS.csv ('-' reads\n"
       "standard input). The header must name at least the columns\n"
       "  Fz (N), kappa (-), alpha_rad, gamma_rad, Vx (m/s), P (Pa; 0 = the file's INFLPRES)\n"
@@ -47,7 +52,8 @@ static const char mmm_cli_tyre_eval_help[]
 
 static const char mmm_cli_tyre_curve_help[]
     = "Usage: mmm-cli tyre curve FILE.tir [--fz N,N,...] [--camber DEG] [--pressure KPA]\n"
-      "                          [--out FILE.csv] [--limits] [--mirror]\n\n"
+      "                          [--out FILE.csv] [--limits] [--mirror]\n"
+      "                          [--plot FILE.png|svg|pdf] [--size WxH]\n\n"
       "Writes tidy CSV with the columns\n"
       "  sweep,fz_n,camber_deg,pressure_kpa,alpha_deg,kappa,fx_n,fy_n,mz_nm\n"
       "for two sweeps at every load: sweep=lateral, alpha from -15 to 15 deg in 0.5 deg\n"
@@ -57,7 +63,12 @@ static const char mmm_cli_tyre_curve_help[]
       "  --camber DEG     inclination, ISO-W (default 0)\n"
       "  --pressure KPA   inflation pressure (default: the file's INFLPRES)\n"
       "  --out FILE.csv   write there instead of standard output\n"
-      "  --limits, --mirror   as for 'tyre eval'\n";
+      "  --limits, --mirror   as for 'tyre eval'\n"
+      "  --plot FILE.EXT  also plot the sweeps, one curve per load, into three files:\n"
+      "                   FILE-fy.EXT (Fy vs alpha), FILE-mz.EXT (Mz vs alpha) and\n"
+      "                   FILE-fx.EXT (Fx vs kappa); EXT is png, svg or pdf. Without\n"
+      "                   --out no CSV is written then.\n"
+      "  --size WxH       plot size, px for PNG and SVG, pt for PDF (default 1280x800)\n";
 
 static int
 mmm_cli_tyre_bad_usage (const char *message, const char *arg)
@@ -173,7 +184,8 @@ mmm_cli_tyre_info (int argc, char **argv)
   mmm_mf61_eval (&tyre, &in, NULL, &o);
   printf ("At Fz0':       mu_y %.4g, mu_x %.4g, Kya %.6g N/rad (%.4g N/deg), Kxk %.6g N,\n"
           "               trail %.4g mm (straight running, INFLPRES)\n",
-          o.mu_y, o.mu_x, o.kya_n_per_rad, o.kya_n_per_rad * MMM_CLI_DEG, o.kxk_n, o.trail_m * 1000);
+          o.mu_y, o.mu_x, o.kya_n_per_rad, o.kya_n_per_rad * MMM_CLI_DEG, o.kxk_n,
+          o.trail_m * 1000);
 
   int n_scaled = 0;
   for (int i = 0; i < MMM_TIR_KEY_COUNT; i++)
@@ -290,7 +302,8 @@ mmm_cli_tyre_eval (int argc, char **argv)
       in_col[k] = mmm_cli_csv_column (&csv, mmm_cli_input_names[k]);
       if (in_col[k] < 0 && strcmp (mmm_cli_input_names[k], "phit") != 0)
         {
-          mmm_error_set (&error, MMM_ERROR_MISSING, in_path, 1, 0, mmm_cli_input_names[k],
+          mmm_error_set (&error, MMM_ERROR_MISSING, in_path, csv.header_line, 0,
+                         mmm_cli_input_names[k],
                          "required column missing (the header needs "
                          "Fz,kappa,alpha_rad,gamma_rad,Vx,P)");
           fprintf (stderr, "mmm-cli: %s\n", mmm_error_format (&error, buf, sizeof buf));
@@ -305,14 +318,15 @@ mmm_cli_tyre_eval (int argc, char **argv)
   double *results = NULL;
   if (status == 0)
     {
-      results = malloc (sizeof *results * MMM_CLI_N_OUTPUTS * (size_t) (csv.n_rows > 0 ? csv.n_rows : 1));
+      results = malloc (sizeof *results * MMM_CLI_N_OUTPUTS
+                        * (size_t)(csv.n_rows > 0 ? csv.n_rows : 1));
       if (results == NULL)
         {
           fprintf (stderr, "mmm-cli: out of memory\n");
           status = 1;
         }
     }
-  long n_flagged = 0;
+  long n_flagged = 0, n_turn_slip = 0;
   for (int r = 0; status == 0 && r < csv.n_rows; r++)
     {
       double v[MMM_CLI_N_INPUTS] = { 0 };
@@ -335,8 +349,10 @@ mmm_cli_tyre_eval (int argc, char **argv)
                           .vx_mps = v[4], .pressure_pa = v[5], .phit_per_m = v[6] };
       MmmMf61Output o;
       mmm_mf61_eval (&tyre, &in, &options, &o);
-      if (o.flags != 0)
+      if (o.flags & ~(unsigned) MMM_MF61_TURN_SLIP_IGNORED)
         n_flagged++;
+      if (o.flags & MMM_MF61_TURN_SLIP_IGNORED)
+        n_turn_slip++;
       mmm_cli_output_values (&o, results + (size_t) r * MMM_CLI_N_OUTPUTS);
     }
 
@@ -383,6 +399,9 @@ mmm_cli_tyre_eval (int argc, char **argv)
         fprintf (stderr, "mmm-cli: %ld of %d rows outside the ranges of %s (%s)\n", n_flagged,
                  csv.n_rows, tir,
                  options.use_limits ? "clamped" : "evaluated as given; --limits clamps them");
+      if (n_turn_slip > 0)
+        fprintf (stderr, "mmm-cli: %ld of %d rows have phit != 0: turn slip is not modelled, "
+                 "evaluated with phit = 0\n", n_turn_slip, csv.n_rows);
     }
   free (results);
   mmm_cli_csv_clear (&csv);
@@ -405,7 +424,8 @@ mmm_cli_tyre_parse_number (const char *text, double *value)
 static int
 mmm_cli_tyre_curve (int argc, char **argv)
 {
-  const char *tir = NULL, *out_path = NULL, *fz_list = NULL;
+  const char *tir = NULL, *out_path = NULL, *fz_list = NULL, *plot_path = NULL;
+  int plot_width = MMM_CLI_PLOT_WIDTH, plot_height = MMM_CLI_PLOT_HEIGHT;
   double camber_deg = 0, pressure_kpa = 0;
   int have_pressure = 0;
   MmmMf61Options options = { false, false };
@@ -418,13 +438,26 @@ mmm_cli_tyre_curve (int argc, char **argv)
           return 0;
         }
       int takes_value = strcmp (a, "--fz") == 0 || strcmp (a, "--camber") == 0
-                        || strcmp (a, "--pressure") == 0 || strcmp (a, "--out") == 0;
+                        || strcmp (a, "--pressure") == 0 || strcmp (a, "--out") == 0
+                        || strcmp (a, "--plot") == 0 || strcmp (a, "--size") == 0;
       if (takes_value && i + 1 >= argc)
         return mmm_cli_tyre_bad_usage ("missing value after", a);
       if (strcmp (a, "--fz") == 0)
         fz_list = argv[++i];
       else if (strcmp (a, "--out") == 0)
         out_path = argv[++i];
+      else if (strcmp (a, "--plot") == 0)
+        {
+          plot_path = argv[++i];
+          if (!mmm_cli_tyre_plot_path_ok (plot_path))
+            return mmm_cli_tyre_bad_usage ("--plot needs a file ending in .png, .svg or .pdf, not",
+                                           plot_path);
+        }
+      else if (strcmp (a, "--size") == 0)
+        {
+          if (!mmm_cli_plot_parse_size ("mmm-cli tyre curve", argv[++i], &plot_width, &plot_height))
+            return 2;
+        }
       else if (strcmp (a, "--camber") == 0)
         {
           if (!mmm_cli_tyre_parse_number (argv[++i], &camber_deg))
@@ -433,7 +466,8 @@ mmm_cli_tyre_curve (int argc, char **argv)
       else if (strcmp (a, "--pressure") == 0)
         {
           if (!mmm_cli_tyre_parse_number (argv[++i], &pressure_kpa) || pressure_kpa <= 0)
-            return mmm_cli_tyre_bad_usage ("--pressure needs a positive number of kPa, not", argv[i]);
+            return mmm_cli_tyre_bad_usage ("--pressure needs a positive number of kPa, not",
+                                           argv[i]);
           have_pressure = 1;
         }
       else if (strcmp (a, "--limits") == 0)
@@ -463,8 +497,8 @@ mmm_cli_tyre_curve (int argc, char **argv)
           if (n_loads == MMM_CLI_MAX_LOADS)
             return mmm_cli_tyre_bad_usage ("--fz: too many loads (at most 64)", NULL);
           if (!mmm_cli_tyre_parse_number (tok, &fz) || fz <= 0)
-            return mmm_cli_tyre_bad_usage ("--fz needs positive loads in N separated by commas, not",
-                                           tok);
+            return mmm_cli_tyre_bad_usage (
+                "--fz needs positive loads in N separated by commas, not", tok);
           loads[n_loads++] = fz;
         }
       if (n_loads == 0)
@@ -486,10 +520,22 @@ mmm_cli_tyre_curve (int argc, char **argv)
   double pressure_pa = have_pressure ? pressure_kpa * 1000 : tyre.default_pressure_pa;
   double vx = params.LONGVL > 0 ? params.LONGVL : 16.7;
 
-  FILE *out = mmm_cli_tyre_open_out (out_path);
-  if (out == NULL)
-    return 1;
-  fprintf (out, "sweep,fz_n,camber_deg,pressure_kpa,alpha_deg,kappa,fx_n,fy_n,mz_nm\n");
+  /* The sweeps' values for --plot: [l * 61 + i] per quantity. */
+  double alpha_axis[61], kappa_axis[61];
+  double *plotted = plot_path ? malloc (3 * sizeof *plotted * 61 * (size_t)n_loads) : NULL;
+  if (plot_path != NULL && plotted == NULL)
+    {
+      fprintf (stderr, "mmm-cli: out of memory\n");
+      return 1;
+    }
+  FILE *out = NULL;
+  if ((plot_path == NULL || out_path != NULL) && (out = mmm_cli_tyre_open_out (out_path)) == NULL)
+    {
+      free (plotted);
+      return 1;
+    }
+  if (out != NULL)
+    fprintf (out, "sweep,fz_n,camber_deg,pressure_kpa,alpha_deg,kappa,fx_n,fy_n,mz_nm\n");
   unsigned flags = 0;
   for (int l = 0; l < n_loads; l++)
     for (int sweep = 0; sweep < 2; sweep++)
@@ -498,19 +544,53 @@ mmm_cli_tyre_curve (int argc, char **argv)
           /* from the integer step, so the grid has no accumulated rounding */
           double alpha_deg = sweep == 0 ? -15 + 0.5 * i : 0;
           double kappa = sweep == 1 ? (i - 30) / 100.0 : 0;
-          MmmMf61Input in = { .fz_n = loads[l], .kappa = kappa, .alpha_rad = alpha_deg * MMM_CLI_DEG,
-                              .gamma_rad = camber_deg * MMM_CLI_DEG, .vx_mps = vx,
+          MmmMf61Input in = { .fz_n = loads[l],
+                              .kappa = kappa,
+                              .alpha_rad = alpha_deg * MMM_CLI_DEG,
+                              .gamma_rad = camber_deg * MMM_CLI_DEG,
+                              .vx_mps = vx,
                               .pressure_pa = pressure_pa };
           MmmMf61Forces f;
           mmm_mf61_eval_forces (&tyre, &in, &options, &f);
           flags |= f.flags;
-          fprintf (out, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.12g,%.12g,%.12g\n",
-                   sweep == 0 ? "lateral" : "longitudinal", loads[l], camber_deg, pressure_pa / 1000,
-                   alpha_deg, kappa, f.fx_n, f.fy_n, f.mz_nm);
+          if (plotted != NULL)
+            {
+              size_t at = (size_t)l * 61 + (size_t)i, per = 61 * (size_t)n_loads;
+              if (sweep == 0)
+                alpha_axis[i] = alpha_deg, plotted[at] = f.fy_n, plotted[per + at] = f.mz_nm;
+              else
+                kappa_axis[i] = kappa, plotted[2 * per + at] = f.fx_n;
+            }
+          if (out != NULL)
+            fprintf (out, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.12g,%.12g,%.12g\n",
+                     sweep == 0 ? "lateral" : "longitudinal", loads[l], camber_deg,
+                     pressure_pa / 1000, alpha_deg, kappa, f.fx_n, f.fy_n, f.mz_nm);
         }
-  if (!mmm_cli_tyre_close_out (out, out_path))
-    return 1;
-  if (flags != 0)
+  if (out != NULL && !mmm_cli_tyre_close_out (out, out_path))
+    {
+      free (plotted);
+      return 1;
+    }
+  if (plotted != NULL)
+    {
+      size_t per = 61 * (size_t)n_loads;
+      MmmCliTyreCurves curves = { .tir_path = tir,
+                                  .camber_deg = camber_deg,
+                                  .pressure_kpa = pressure_pa / 1000,
+                                  .n_loads = n_loads,
+                                  .fz_n = loads,
+                                  .n_points = 61,
+                                  .alpha_deg = alpha_axis,
+                                  .kappa = kappa_axis,
+                                  .fy_n = plotted,
+                                  .mz_nm = plotted + per,
+                                  .fx_n = plotted + 2 * per };
+      int written = mmm_cli_tyre_plot_write (plot_path, plot_width, plot_height, &curves);
+      free (plotted);
+      if (written != 0)
+        return 1;
+    }
+  if (flags & ~(unsigned) MMM_MF61_TURN_SLIP_IGNORED)
     fprintf (stderr, "mmm-cli: some points lie outside the ranges of %s (%s)\n", tir,
              options.use_limits ? "clamped" : "evaluated as given; --limits clamps them");
   return 0;

@@ -7,8 +7,11 @@
 int mmm_cli_tyre_main (int argc, char **argv);  /* mmm-cli tyre info|eval|curve ... */
 int mmm_cli_bench_main (int argc, char **argv); /* mmm-cli bench */
 int mmm_cli_run_main (int argc, char **argv);   /* mmm-cli run SETUP.yaml ... */
+int mmm_cli_compare_main (int argc, char **argv); /* mmm-cli compare BASE.yaml VARIANT.yaml ... */
+int mmm_cli_report_main (int argc, char **argv);  /* mmm-cli report SETUP.yaml --out FILE.pdf */
 
 /* Parts of `mmm-cli bench`, each printing its own section to out. */
 int mmm_cli_bench_tyre (FILE *out);
 int mmm_cli_bench_solver (FILE *out);
+int mmm_cli_bench_plot (FILE *out); /* the N–Ay diagram's draw time, default and fine grid */
 

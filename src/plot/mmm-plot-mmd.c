@@ -224,6 +224,11 @@ mmm_plot_mmd_draw_family (MmmPlotCanvas *c, const MmmPlotRun *run, const double 
   double w = major ? c->style->iso_line_pt : mmm_plot_mmd_minor_width (c->style, run);
   /* Overlays tell iso-β from iso-δ by weight: lighter and thinner. */
   mmm_plot_canvas_line (c, gradient || delta ? w : 0.8 * w, rs.dash);
+  /* Minor lines of a fine grid are hairlines drawn by the hundred: cairo's fast antialiasing
+   * looks the same at that width and cuts the draw by about a third. Vector surfaces ignore it. */
+  cairo_antialias_t antialias = cairo_get_antialias (cr);
+  if (!major)
+    cairo_set_antialias (cr, CAIRO_ANTIALIAS_FAST);
   for (int i = 0; i < n; i++)
     {
       double v = delta ? mmm_plot_run_delta (run, i) : mmm_plot_run_beta (run, i);
@@ -243,6 +248,7 @@ mmm_plot_mmd_draw_family (MmmPlotCanvas *c, const MmmPlotRun *run, const double 
         mmm_plot_mmd_polyline (cr, xy, i, nb, nd);
       cairo_stroke (cr);
     }
+  cairo_set_antialias (cr, antialias);
 }
 
 static void

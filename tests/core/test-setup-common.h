@@ -87,13 +87,15 @@ setup_test_struct_sizes_known (void)
   size_t car = sizeof (MmmCarParams) - 2 * sizeof (MmmTyreSpec);
   size_t tyre = sizeof (MmmTyreSpec) - sizeof (MmmTirParams);
   size_t sim = sizeof (MmmSimulation);
-  size_t top = sizeof (MmmSetup) - sizeof (MmmCarParams) - sizeof (MmmSimulation);
-  int known = car == 320 && tyre == 1088 && sim == 80 && top == 1296;
+  size_t sidecar = sizeof (MmmSidecarParams) - 3 * sizeof (MmmTyreSpec);
+  size_t top = sizeof (MmmSetup) - sizeof (MmmCarParams) - sizeof (MmmSimulation)
+               - sizeof (MmmSidecarParams);
+  int known = car == 488 && tyre == 1088 && sim == 80 && top == 1296 && sidecar == 392;
   if (!known)
     fprintf (stderr,
-             "setup struct sizes changed (car %zu, tyre %zu, simulation %zu, top %zu): a field "
-             "was added to mmm-setup.h without a setup-file key\n",
-             car, tyre, sim, top);
+             "setup struct sizes changed (car %zu, tyre %zu, simulation %zu, sidecar %zu, top "
+             "%zu): a field was added to mmm-setup.h without a setup-file key\n",
+             car, tyre, sim, sidecar, top);
   return known;
 }
 
@@ -184,6 +186,18 @@ setup_test_compare (FILE *log, const MmmSetup *sa, const MmmSetup *sb)
     SETUP_CMP (roll_centre_height_rear_m);
     SETUP_CMP (roll_stiffness_front_nm_per_rad);
     SETUP_CMP (roll_stiffness_rear_nm_per_rad);
+    SETUP_CMP (roll_stiffness_from);
+    for (int axle = 0; axle < 2; axle++)
+      {
+        const MmmRollSprings *sa_s = axle ? &sa->car.springs_rear : &sa->car.springs_front;
+        const MmmRollSprings *sb_s = axle ? &sb->car.springs_rear : &sb->car.springs_front;
+        if (memcmp (sa_s, sb_s, sizeof *sa_s) != 0)
+          {
+            if (log)
+              fprintf (log, "  springs (%s) differ\n", axle ? "rear" : "front");
+            diffs++;
+          }
+      }
     SETUP_CMP (steering_mode);
     SETUP_CMP (steer_left_c1);
     SETUP_CMP (steer_left_c2);
@@ -225,6 +239,9 @@ setup_test_compare (FILE *log, const MmmSetup *sa, const MmmSetup *sb)
     SETUP_CMP (tolerance_mps2);
     SETUP_CMP (max_iterations);
     SETUP_CMP (use_tyre_limits);
+    SETUP_CMP (delta_auto);
+    SETUP_CMP (beta_auto);
+    SETUP_CMP (relaxation_auto);
   }
   return diffs;
 }

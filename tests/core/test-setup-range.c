@@ -168,8 +168,9 @@ test_file_ranges (void)
                   "vehicle.tyres.front.friction_scale", NULL);
   check_replaced ("pressure_kpa", "      pressure_kpa: -83", MMM_ERROR_RANGE,
                   "vehicle.tyres.rear.pressure_kpa", "INFLPRES");
-  check_replaced2 ("vehicle:", "vehicle:\n  type: sidecar", NULL, NULL, 3, MMM_ERROR_UNSUPPORTED,
-                   "vehicle.type", "car");
+  /* A car's sections in a sidecar setup (MODEL.md §10 has its own). */
+  check_replaced2 ("vehicle:", "vehicle:\n  type: sidecar", NULL, NULL, 4, MMM_ERROR_UNKNOWN_KEY,
+                   "vehicle.mass", "belongs to car setups");
 
   /* The grid. */
   check_replaced ("delta_deg", "  delta_deg: {min: -80, step: 0, max: 80}", MMM_ERROR_RANGE,
@@ -273,7 +274,9 @@ test_validate_struct (void)
   EDIT_CHECK (s.simulation.max_iterations = -5, MMM_ERROR_RANGE, "simulation.max_iterations", NULL);
   EDIT_CHECK (s.car.tyre_rear.mirror = (MmmTyreMirror)7, MMM_ERROR_RANGE,
               "vehicle.tyres.rear.mirror", NULL);
-  EDIT_CHECK (s.vehicle_type = MMM_VEHICLE_SIDECAR, MMM_ERROR_UNSUPPORTED, "vehicle.type", NULL);
+  /* a sidecar's own values are checked, not the car's (still mmm_setup_init's zeros) */
+  EDIT_CHECK (s.vehicle_type = MMM_VEHICLE_SIDECAR, MMM_ERROR_RANGE,
+              "vehicle.masses.vehicle_cg_height_m", NULL);
   /* An MF6.1 tyre whose file was not read yet cannot run. */
   EDIT_CHECK ((s.car.tyre_front.model = MMM_TYRE_MODEL_MF61, s.car.tyre_front.tir_file[0] = '\0'),
               MMM_ERROR_MISSING, "vehicle.tyres.front.tir_file", NULL);

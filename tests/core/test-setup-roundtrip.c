@@ -278,7 +278,8 @@ test_edge_values (void)
         "vehicle:\n"
         "  mass: {mass_kg: 280, front_weight_fraction: 0.47, cg_height_m: 0.28}\n"
         "  geometry: {wheelbase_m: 1.53, track_front_m: 1.22, track_rear_m: 1.18}\n"
-        "  suspension: {roll_stiffness_front_nm_per_deg: 480, roll_stiffness_rear_nm_per_deg: 400}\n"
+        "  suspension: {roll_stiffness_front_nm_per_deg: 480, roll_stiffness_rear_nm_per_deg: "
+        "400}\n"
         "  tyres:\n"
         "    front: {tir_file: tyres/minimal.tir, mirror: on}\n"
         "    rear: {tir_file: tyres/minimal.tir, mirror: off}\n";
@@ -305,6 +306,15 @@ test_edge_values (void)
       MMM_CHECK (setup_test_is_zeroed (&again));
     }
   free (text);
+
+  /* Text that is not UTF-8 (set by a caller, not read from a file) is refused. */
+  char saved_name[sizeof setup.name];
+  memcpy (saved_name, setup.name, sizeof saved_name);
+  snprintf (setup.name, sizeof setup.name, "caf\xe9");
+  text = NULL;
+  MMM_CHECK (mmm_setup_save_string (&setup, &text, &error) == MMM_ERROR_RANGE);
+  MMM_CHECK (text == NULL && strcmp (error.field, "name") == 0);
+  memcpy (setup.name, saved_name, sizeof saved_name);
 
   /* Non-finite numbers are not written. */
   setup.car.mass_kg = NAN;

@@ -1,0 +1,18 @@
+# The bridge between the core's results and the plot library, and the one
+# "run a setup" pipeline that mmm-cli (run, compare, report) and the GUI share.
+# Plain C11: no GLib, no GTK.
+mmm_adapt_sources = files(
+  'mmm-adapt-plot.c',
+  'mmm-kpi-list.c',
+  'mmm-run.c',
+)
+
+mmm_adapt_lib = static_library('mmm-adapt', mmm_adapt_sources,
+  dependencies: [mmm_core_dep, mmm_plot_dep, m_dep],
+)
+
+mmm_adapt_dep = declare_dependency(
+  link_with: mmm_adapt_lib,
+  include_directories: include_directories('.'),
+  dependencies: [mmm_core_dep, mmm_plot_dep, m_dep],
+)
