@@ -41,3 +41,4 @@ subdir('data')
 subdir('src')
 subdir('tests')
 
+subdir('po')

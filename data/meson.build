@@ -3,3 +3,4 @@
 install_subdir('tyres', install_dir: mmm_datadir)
 install_subdir('setups', install_dir: mmm_datadir)
 install_subdir('studies', install_dir: mmm_datadir)
+subdir('app')

@@ -1,4 +1,5 @@
 subdir('plot')
+subdir('adapt')
 mmm_config = configuration_data()
 mmm_config.set_quoted('MMM_VERSION', meson.project_version())
 mmm_config.set_quoted('MMM_INSTALLED_DATADIR', mmm_datadir)
@@ -16,12 +17,33 @@ mmm_cli_sources = files(
   'cli/cli-bench-solver.c',
   'cli/cli-run.c',
   'cli/cli-run-output.c',
+  'cli/cli-run-sidecar.c',
   'cli/cli-kpi-json.c',
+  'cli/cli-plots.c',
+  'cli/cli-compare.c',
+  'cli/cli-compare-table.c',
+  'cli/cli-report.c',
+  'cli/cli-report-pages.c',
+  'cli/cli-tyre-plot.c',
+  'cli/cli-bench-plot.c',
+)
+
+# The grid run on several threads (pthreads; the core stays thread-free): a
+# library of its own so that tests/cli links it rather than recompiling it.
+mmm_cli_parallel_lib = static_library('mmm-cli-parallel', 'cli/cli-parallel.c',
+  dependencies: [mmm_core_dep, threads_dep],
+)
+mmm_cli_parallel_dep = declare_dependency(
+  link_with: mmm_cli_parallel_lib,
+  include_directories: include_directories('cli'),
+  dependencies: [mmm_core_dep, threads_dep],
 )
 
 mmm_cli = executable('mmm-cli', mmm_cli_sources,
-  dependencies: [mmm_core_dep, mmm_tir_dep],
+  dependencies: [mmm_adapt_dep, mmm_core_dep, mmm_plot_dep, mmm_tir_dep, mmm_cli_parallel_dep,
+                 dependency('fontconfig')],
   include_directories: include_directories('.', 'cli'),
   install: true,
 )
 
+subdir('app')

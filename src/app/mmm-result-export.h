@@ -1,0 +1,19 @@
+/* Results to files: the grid points as CSV (one row per point, every wheel's
+ * state in columns) or the KPIs as JSON, chosen by the file's extension.
+ * Numbers are written in the C locale with 17 significant digits, whatever
+ * the GUI's language; the write is atomic (g_file_set_contents). */
+#pragma once
+
+#include <glib.h>
+
+#include "mmm-result.h"
+
+G_BEGIN_DECLS
+
+char *mmm_result_export_csv (MmmResult *result);
+char *mmm_result_export_json (MmmResult *result);
+
+/* .json writes the KPIs, anything else the CSV. */
+gboolean mmm_result_export_file (MmmResult *result, const char *path, GError **error);
+
+G_END_DECLS

@@ -1,0 +1,44 @@
+/* The immutable outcome of one run: the setup it was solved for, the grid,
+ * the steady-state line and the KPIs. Built by the run job on its worker
+ * thread and handed to the window, which only reads it; safe to share between
+ * the plots, the KPI panel and the baseline. */
+#pragma once
+
+#include <glib-object.h>
+
+#include "mmm-plot.h"
+#include "mmm-run.h"
+
+G_BEGIN_DECLS
+
+#define MMM_TYPE_RESULT (mmm_result_get_type ())
+G_DECLARE_FINAL_TYPE (MmmResult, mmm_result, MMM, RESULT, GObject)
+
+/* Takes over everything run owns (run is left zeroed). NULL when out of
+ * memory (run is then cleared). */
+MmmResult *mmm_result_new (MmmRunResult *run, double elapsed_s);
+
+const MmmSetup *mmm_result_get_setup (MmmResult *self);
+const MmmGrid *mmm_result_get_grid (MmmResult *self);
+/* NULL when the line could not be solved. */
+const MmmSteadyStateLine *mmm_result_get_steady_state (MmmResult *self);
+const char *mmm_result_get_steady_state_error (MmmResult *self);
+const MmmKpis *mmm_result_get_kpis (MmmResult *self);
+double mmm_result_get_elapsed (MmmResult *self);
+
+/* The result as the plot library reads it (valid as long as the result). */
+const MmmPlotRun *mmm_result_get_plot_run (MmmResult *self);
+
+/* Points that did not converge or are invalid (rollover, wheel backwards). */
+int mmm_result_count_failed (MmmResult *self);
+
+/* A short translated list of the failed points ("δ 40°, β −6°: not converged"),
+ * at most max_lines lines. */
+char *mmm_result_dup_failed_summary (MmmResult *self, int max_lines);
+
+/* The point of the grid nearest to (ay_g, n_nm) in the scaled plot space,
+ * for hover read-outs; NULL when the grid is empty. */
+const MmmPoint *mmm_result_find_nearest (MmmResult *self, double ay_g, double n_nm,
+                                         double ay_scale, double n_scale);
+
+G_END_DECLS
