@@ -65,12 +65,16 @@ mmm_run_tests () {
   return $status
 }
 
+# With a display: the desktop application on the bundled car, already solved.
+# Without one (ssh, CI): solve the bundled car into out/ and print its KPIs.
 mmm_main_job () {
-  local cli="$build_dir/src/mmm-cli"
-  local tyre="data/tyres/fsae-10in-slick.tir"
-  "$cli" tyre info "$tyre"
+  local setup="data/setups/fsae.yaml"
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x "$build_dir/src/mmm" ]; then
+    exec "$build_dir/src/mmm" --setup "$setup"
+  fi
+  "$build_dir/src/mmm-cli" run "$setup" --out out --plots png,pdf
   echo
-  "$cli" tyre curve "$tyre" --fz 400,700,1000
+  mmm_log "results of the bundled car in out/ (grid.csv, kpi.json, steady_state.csv, plots)"
 }
 
 command=${1:-run}

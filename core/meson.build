@@ -27,6 +27,8 @@ mmm_core_setup_sources = files(
   'mmm-setup-sidecar.c',
   'mmm-setup-path.c',
   'mmm-roll-springs.c',
+  'mmm-study.c',
+  'mmm-study-reader.c',
 )
 
 mmm_core_lib = static_library('mmm-core',

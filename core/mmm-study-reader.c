@@ -214,7 +214,7 @@ mmm_study_parameter (MmmStudyReader *r, const yaml_node_t *node, const char *fie
   if (label != NULL && mmm_study_scalar (label) != NULL)
     snprintf (param->label, sizeof param->label, "%s", mmm_study_scalar (label));
   else
-    snprintf (param->label, sizeof param->label, "%s%s%s%s", param->path, unit[0] ? " (" : "",
+    snprintf (param->label, sizeof param->label, "%.100s%s%.20s%s", param->path, unit[0] ? " (" : "",
               unit[0] == ' ' ? unit + 1 : unit, unit[0] ? ")" : "");
   yaml_node_t *offset = mmm_study_get (r, node, "offset");
   if (offset != NULL)

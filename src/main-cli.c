@@ -17,6 +17,7 @@ static const MmmCliCommand mmm_cli_commands[] = {
   { "run", mmm_cli_run_main, "run SETUP.yaml [--speed-kph V] [--delta A:S:B] [--beta A:S:B] [--out DIR]  solve a diagram" },
   { "compare", mmm_cli_compare_main, "compare BASE.yaml VARIANT.yaml... --out DIR [--speed-kph V,...]  overlay runs, KPI deltas" },
   { "report", mmm_cli_report_main, "report SETUP.yaml --out FILE.pdf [--speed-kph V]  printable PDF report" },
+  { "study", mmm_cli_study_main, "study STUDY.yaml --out DIR [--threads N]  sweep parameters, KPI plots" },
   { "bench", mmm_cli_bench_main, "bench                          time the tyre model and solver" },
 };
 

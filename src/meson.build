@@ -26,6 +26,12 @@ mmm_cli_sources = files(
   'cli/cli-report-pages.c',
   'cli/cli-tyre-plot.c',
   'cli/cli-bench-plot.c',
+  'cli/cli-study.c',
+  'cli/cli-study-run.c',
+  'cli/cli-study-kpi.c',
+  'cli/cli-study-csv.c',
+  'cli/cli-study-plots.c',
+  'cli/cli-bench-study.c',
 )
 
 # The grid run on several threads (pthreads; the core stays thread-free): a

@@ -241,3 +241,81 @@ mmm_mf61_tan (double x)
   double u = (0.5 * MMM_MF61_TRIG_PI_1 - fabs (r)) + 0.5 * MMM_MF61_TRIG_PI_2;
   return copysign (mmm_mf61_cos_reduced (u) / mmm_mf61_sin_reduced (u), r);
 }
+
+/* exp and log, for the load exponents of Kx,kappa (PKX3, 4.E15) and My (QSY7,
+ * A48): two libm calls per evaluation that also forced every live value out of
+ * the registers around them.
+ *
+ * exp: x = k ln2 + r, |r| <= ln2/2 (ln2 in two parts; the first has 32
+ * significant bits, so k ln2_hi is exact), then the Taylor series of
+ * exp(r) - 1 to r^13, whose first omitted term is below 1e-17 relative; the
+ * power of two goes straight into the exponent bits. Beyond |x| = 700, and for
+ * NaN, libm does the work.
+ *
+ * log: x = 2^e m with m in [sqrt(1/2), sqrt(2)), f = m - 1 (exact) and
+ * s = f / (2 + f); log m = 2 atanh(s) = f - s (f - R(s^2)) with R the series
+ * 2 s^2/3 + 2 s^4/5 + ... to s^20 (|s| <= 0.172: the rest is below 4e-18
+ * relative). Zero, negative, subnormal, infinite and NaN arguments go to
+ * libm. */
+#define MMM_MF61_LN2_HI 6.93147180369123816490e-01
+#define MMM_MF61_LN2_LO 1.90821492927058770002e-10
+
+static inline double
+mmm_mf61_exp (double x)
+{
+  if (!(fabs (x) < 700.0))
+    return exp (x);
+  double shifted = x * M_LOG2E + MMM_MF61_ROUND_SHIFTER;
+  double k = shifted - MMM_MF61_ROUND_SHIFTER;
+  double r = (x - k * MMM_MF61_LN2_HI) - k * MMM_MF61_LN2_LO;
+  double z = r * r;
+  double z2 = z * z;
+  double z4 = z2 * z2;
+  /* exp(r) - 1 = r + r^2 (1/2! + r/3! + ... + r^11/13!), terms paired (Estrin) */
+  double a = 1.0 / 2 + r * (1.0 / 6);
+  double b = 1.0 / 24 + r * (1.0 / 120);
+  double c = 1.0 / 720 + r * (1.0 / 5040);
+  double d = 1.0 / 40320 + r * (1.0 / 362880);
+  double e = 1.0 / 3628800 + r * (1.0 / 39916800);
+  double f = 1.0 / 479001600 + r * (1.0 / 6227020800.0);
+  double poly = (a + z * b) + z2 * (c + z * d) + z4 * ((e + z * f));
+  double expm1_r = r + z * poly;
+  /* 2^k, |k| <= 1010: a normal number built from its exponent bits */
+  int64_t ki = (int64_t) k;
+  uint64_t scale_bits = (uint64_t) (ki + 1023) << 52;
+  double scale;
+  memcpy (&scale, &scale_bits, sizeof scale);
+  return (1.0 + expm1_r) * scale;
+}
+
+static inline double
+mmm_mf61_log (double x)
+{
+  if (!(x >= 0x1p-1022 && x <= 0x1.fffffffffffffp1023))
+    return log (x);
+  uint64_t bits;
+  memcpy (&bits, &x, sizeof bits);
+  /* Split off the exponent so that the mantissa lies in [sqrt(1/2), sqrt(2)):
+   * offsetting by the bits of sqrt(1/2) makes that one integer subtraction. */
+  const uint64_t sqrt_half_bits = UINT64_C (0x3fe6a09e667f3bcd);
+  uint64_t offset = bits - sqrt_half_bits;
+  int64_t e = (int64_t) (offset >> 52) - 1022 + 1022 - 1022 + (int64_t) 0;
+  e = (int64_t) (offset >> 52) - 0; /* exponent of x relative to sqrt(1/2)'s binade */
+  uint64_t m_bits = bits - ((uint64_t) e << 52);
+  double m;
+  memcpy (&m, &m_bits, sizeof m);
+  double f = m - 1.0;
+  double s = f / (2.0 + f);
+  double z = s * s;
+  double z2 = z * z;
+  double z4 = z2 * z2;
+  double a = 2.0 / 3 + z * (2.0 / 5);
+  double b = 2.0 / 7 + z * (2.0 / 9);
+  double c = 2.0 / 11 + z * (2.0 / 13);
+  double d = 2.0 / 15 + z * (2.0 / 17);
+  double g = 2.0 / 19 + z * (2.0 / 21);
+  double r = z * ((a + z2 * b) + z4 * ((c + z2 * d) + z4 * g));
+  double log_m = f - s * (f - r);
+  double ed = (double) e;
+  return ed * MMM_MF61_LN2_HI + (ed * MMM_MF61_LN2_LO + log_m);
+}

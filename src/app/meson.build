@@ -16,7 +16,6 @@ mmm_app_resources = gnome.compile_resources('mmm-resources',
 
 mmm_app_sources = files(
   'mmm-application.c',
-  'mmm-c-locale.c',
   'mmm-document.c',
   'mmm-field.c',
   'mmm-gerror.c',

@@ -32,6 +32,9 @@ struct _MmmKpiPanel
   GtkBox parent_instance;
 
   GtkLabel *baseline_label;
+  GtkWidget *side_box;
+  GtkComboBoxText *side_combo;
+  GtkLabel *side_label;
   GtkGrid *entry_grid;
   GtkGrid *limit_grid;
   GtkGrid *limit_state_grid;
@@ -40,6 +43,8 @@ struct _MmmKpiPanel
   GtkGrid *yaw_grid;
   GtkGrid *roll_grid;
 
+  MmmResult *result;   /* shown, for re-showing another turn direction */
+  MmmResult *baseline;
   GArray *rows; /* MmmKpiPanelRow */
   MmmKpiPanelWheels wheels[2]; /* zone 3, zone 5 */
 };
@@ -241,20 +246,66 @@ mmm_kpi_panel_show_wheels (MmmKpiPanelWheels *wheels, const MmmKpiCarState *stat
     }
 }
 
+static MmmKpiSide
+mmm_kpi_panel_side (MmmKpiPanel *self)
+{
+  return gtk_combo_box_get_active (GTK_COMBO_BOX (self->side_combo)) == 1 ? MMM_KPI_SIDE_RIGHT
+                                                                           : MMM_KPI_SIDE_LEFT;
+}
+
+static void
+mmm_kpi_panel_show_sides (MmmKpiPanel *self)
+{
+  const MmmSidecarKpis *sidecar = mmm_result_get_sidecar_kpis (self->result);
+
+  gtk_widget_set_visible (self->side_box, sidecar != NULL);
+  if (sidecar == NULL)
+    return;
+  g_autofree char *limit = sidecar->grip_ratio_limit.available
+                               ? g_strdup_printf ("%.3f", sidecar->grip_ratio_limit.value)
+                               : g_strdup (mmm_kpi_panel_unavailable);
+  g_autofree char *steady = sidecar->grip_ratio_steady.available
+                                ? g_strdup_printf ("%.3f", sidecar->grip_ratio_steady.value)
+                                : g_strdup (mmm_kpi_panel_unavailable);
+  /* TRANSLATORS: the sidecar's left/right grip ratio at the limit and in steady state */
+  g_autofree char *text = g_strdup_printf (_("Grip left / right: %s at the limit, %s in steady "
+                                             "state"),
+                                           limit, steady);
+  gtk_label_set_text (self->side_label, text);
+}
+
+static void
+mmm_kpi_panel_refresh (MmmKpiPanel *self)
+{
+  MmmKpiSide side = mmm_kpi_panel_side (self);
+  const MmmKpis *kpis = mmm_result_get_side_kpis (self->result, side);
+  const MmmKpis *base = self->baseline != NULL ? mmm_result_get_side_kpis (self->baseline, side)
+                                               : NULL;
+
+  for (guint i = 0; i < self->rows->len; i++)
+    mmm_kpi_panel_show_row (&g_array_index (self->rows, MmmKpiPanelRow, i), kpis, base);
+  mmm_kpi_panel_show_wheels (&self->wheels[0], &kpis->limit_state);
+  mmm_kpi_panel_show_wheels (&self->wheels[1], &kpis->steady_state);
+  gtk_widget_set_visible (GTK_WIDGET (self->baseline_label), self->baseline != NULL);
+  mmm_kpi_panel_show_sides (self);
+}
+
 void
 mmm_kpi_panel_show (MmmKpiPanel *self, MmmResult *result, MmmResult *baseline)
 {
   g_return_if_fail (MMM_IS_KPI_PANEL (self));
   g_return_if_fail (MMM_IS_RESULT (result));
 
-  const MmmKpis *kpis = mmm_result_get_kpis (result);
-  const MmmKpis *base = baseline != NULL ? mmm_result_get_kpis (baseline) : NULL;
+  g_set_object (&self->result, result);
+  g_set_object (&self->baseline, baseline);
+  mmm_kpi_panel_refresh (self);
+}
 
-  for (guint i = 0; i < self->rows->len; i++)
-    mmm_kpi_panel_show_row (&g_array_index (self->rows, MmmKpiPanelRow, i), kpis, base);
-  mmm_kpi_panel_show_wheels (&self->wheels[0], &kpis->limit_state);
-  mmm_kpi_panel_show_wheels (&self->wheels[1], &kpis->steady_state);
-  gtk_widget_set_visible (GTK_WIDGET (self->baseline_label), baseline != NULL);
+static void
+mmm_kpi_panel_side_changed_cb (GtkComboBox *combo, MmmKpiPanel *self)
+{
+  if (self->result != NULL)
+    mmm_kpi_panel_refresh (self);
 }
 
 void
@@ -276,6 +327,9 @@ mmm_kpi_panel_clear (MmmKpiPanel *self, const char *reason)
       for (int w = 0; w < MMM_MAX_WHEELS; w++)
         gtk_widget_set_tooltip_text (GTK_WIDGET (self->wheels[z].cells[q][w]), reason);
   gtk_widget_set_visible (GTK_WIDGET (self->baseline_label), FALSE);
+  gtk_widget_set_visible (self->side_box, FALSE);
+  g_clear_object (&self->result);
+  g_clear_object (&self->baseline);
 }
 
 static MmmKpiPanelRow *
@@ -311,6 +365,8 @@ mmm_kpi_panel_finalize (GObject *object)
 {
   MmmKpiPanel *self = MMM_KPI_PANEL (object);
 
+  g_clear_object (&self->result);
+  g_clear_object (&self->baseline);
   g_array_unref (self->rows);
   G_OBJECT_CLASS (mmm_kpi_panel_parent_class)->finalize (object);
 }
@@ -325,6 +381,10 @@ mmm_kpi_panel_class_init (MmmKpiPanelClass *klass)
 
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/kpi-panel.ui");
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, baseline_label);
+  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, side_box);
+  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, side_combo);
+  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, side_label);
+  gtk_widget_class_bind_template_callback (widget_class, mmm_kpi_panel_side_changed_cb);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, entry_grid);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, limit_grid);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, limit_state_grid);
@@ -338,6 +398,7 @@ static void
 mmm_kpi_panel_init (MmmKpiPanel *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
+  gtk_combo_box_set_active (GTK_COMBO_BOX (self->side_combo), 0);
   self->rows = g_array_new (FALSE, TRUE, sizeof (MmmKpiPanelRow));
   /* Rows come from the table in mmm-kpi-rows.c: one list decides what is shown. */
   mmm_kpi_panel_build_rows (self);

@@ -11,6 +11,7 @@ struct _MmmResult
   GObject parent_instance;
 
   MmmRunResult run;
+  MmmSidecarKpis *sidecar; /* NULL for a car */
   MmmPlotRun plot;
   char labels[MMM_PLOT_KPI_COUNT][96]; /* translated marker labels, borrowed by plot */
   double elapsed_s;
@@ -25,6 +26,7 @@ mmm_result_finalize (GObject *object)
 
   mmm_plot_run_free_results (&self->plot);
   mmm_run_result_clear (&self->run);
+  g_free (self->sidecar);
   G_OBJECT_CLASS (mmm_result_parent_class)->finalize (object);
 }
 
@@ -59,12 +61,14 @@ mmm_result_label_markers (MmmResult *self)
 }
 
 MmmResult *
-mmm_result_new (MmmRunResult *run, double elapsed_s)
+mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed_s)
 {
   g_autoptr (MmmResult) self = g_object_new (MMM_TYPE_RESULT, NULL);
 
   self->run = *run;
   memset (run, 0, sizeof *run);
+  if (sidecar != NULL)
+    self->sidecar = g_memdup2 (sidecar, sizeof *sidecar);
   self->elapsed_s = elapsed_s;
   /* Built here, on the worker, so the main thread only draws. */
   if (mmm_plot_run_from_results (self->run.grid, self->run.line, &self->run.kpis, NULL,
@@ -108,6 +112,29 @@ mmm_result_get_kpis (MmmResult *self)
 {
   g_return_val_if_fail (MMM_IS_RESULT (self), NULL);
   return &self->run.kpis;
+}
+
+gboolean
+mmm_result_has_sides (MmmResult *self)
+{
+  g_return_val_if_fail (MMM_IS_RESULT (self), FALSE);
+  return self->sidecar != NULL;
+}
+
+const MmmKpis *
+mmm_result_get_side_kpis (MmmResult *self, MmmKpiSide side)
+{
+  g_return_val_if_fail (MMM_IS_RESULT (self), NULL);
+  if (self->sidecar == NULL)
+    return &self->run.kpis;
+  return side == MMM_KPI_SIDE_RIGHT ? &self->sidecar->right : &self->sidecar->left;
+}
+
+const MmmSidecarKpis *
+mmm_result_get_sidecar_kpis (MmmResult *self)
+{
+  g_return_val_if_fail (MMM_IS_RESULT (self), NULL);
+  return self->sidecar;
 }
 
 double

@@ -8,22 +8,33 @@
 
 #include "mmm-plot.h"
 #include "mmm-run.h"
+#include "mmm-sidecar-kpi.h"
 
 G_BEGIN_DECLS
 
 #define MMM_TYPE_RESULT (mmm_result_get_type ())
 G_DECLARE_FINAL_TYPE (MmmResult, mmm_result, MMM, RESULT, GObject)
 
-/* Takes over everything run owns (run is left zeroed). NULL when out of
- * memory (run is then cleared). */
-MmmResult *mmm_result_new (MmmRunResult *run, double elapsed_s);
+/* Takes over everything run owns (run is left zeroed); sidecar (NULL for a
+ * car) is copied. NULL when out of memory. */
+MmmResult *mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed_s);
 
 const MmmSetup *mmm_result_get_setup (MmmResult *self);
 const MmmGrid *mmm_result_get_grid (MmmResult *self);
 /* NULL when the line could not be solved. */
 const MmmSteadyStateLine *mmm_result_get_steady_state (MmmResult *self);
 const char *mmm_result_get_steady_state_error (MmmResult *self);
+/* A car's KPIs (left turns); for a sidecar its left-turn KPIs. */
 const MmmKpis *mmm_result_get_kpis (MmmResult *self);
+
+/* Whether the result has KPIs for both turn directions (a sidecar). */
+gboolean mmm_result_has_sides (MmmResult *self);
+
+/* The KPIs of one turn direction: a car answers its only side for both. */
+const MmmKpis *mmm_result_get_side_kpis (MmmResult *self, MmmKpiSide side);
+
+/* The sidecar's extras (grip ratio, trim), NULL for a car. */
+const MmmSidecarKpis *mmm_result_get_sidecar_kpis (MmmResult *self);
 double mmm_result_get_elapsed (MmmResult *self);
 
 /* The result as the plot library reads it (valid as long as the result). */

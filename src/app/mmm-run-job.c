@@ -158,8 +158,22 @@ mmm_run_job_thread (GTask *task, gpointer source_object, gpointer task_data,
       return;
     }
 
+  /* A sidecar has no symmetry: both turn directions, the grip ratio and the trim. */
+  g_autofree MmmSidecarKpis *sidecar = NULL;
+  if (run.setup.vehicle_type == MMM_VEHICLE_SIDECAR)
+    {
+      MmmKpiInputs inputs = { .grid = run.grid, .line = run.line, .solver = &run.solver };
+      sidecar = g_new0 (MmmSidecarKpis, 1);
+      if (mmm_sidecar_kpi_compute (&inputs, sidecar, &core_error) != MMM_OK)
+        {
+          mmm_run_result_clear (&run);
+          mmm_run_job_fail (task, core_error.status, &core_error);
+          return;
+        }
+    }
+
   double elapsed = (g_get_monotonic_time () - job->start_us) / (double) G_USEC_PER_SEC;
-  MmmResult *result = mmm_result_new (&run, elapsed);
+  MmmResult *result = mmm_result_new (&run, sidecar, elapsed);
   if (result == NULL)
     {
       g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_FAILED, "%s", _("Out of memory"));

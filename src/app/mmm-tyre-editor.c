@@ -4,7 +4,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "mmm-c-locale.h"
 #include "mmm-field.h"
 #include "mmm-gerror.h"
 #include "mmm-units.h"
@@ -131,11 +130,8 @@ mmm_tyre_editor_load_tir (MmmTyreEditor *self, const char *path, GError **error)
    * when the whole file was good. */
   g_autofree MmmTirParams *params = g_new0 (MmmTirParams, 1);
   MmmError core_error = { 0 };
-  MmmCLocale locale;
-  mmm_c_locale_push (&locale);
-  MmmStatus status = mmm_tir_load_file (path, params, &core_error);
-  mmm_c_locale_pop (&locale);
-  if (status != MMM_OK)
+  /* The reader parses numbers in the C locale itself, whatever the GUI's. */
+  if (mmm_tir_load_file (path, params, &core_error) != MMM_OK)
     {
       g_autoptr (GError) local = NULL;
       mmm_gerror_from_core (&local, &core_error);

@@ -14,5 +14,6 @@ mmm_cli_bench_main (int argc, char **argv)
   int status = mmm_cli_bench_tyre (stdout);
   status |= mmm_cli_bench_solver (stdout);
   status |= mmm_cli_bench_plot (stdout);
+  status |= mmm_cli_bench_study (stdout);
   return status;
 }

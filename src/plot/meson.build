@@ -10,6 +10,7 @@ mmm_plot_sources = files(
   'mmm-plot-curves.c',
   'mmm-plot-data.c',
   'mmm-plot-export.c',
+  'mmm-plot-heatmap.c',
   'mmm-plot-legend.c',
   'mmm-plot-marks.c',
   'mmm-plot-mmd.c',

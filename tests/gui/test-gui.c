@@ -500,7 +500,28 @@ test_main_scenario (TestState *state, const char *setup_path)
   g_autofree char *new_shot = test_output_path ("gui-screenshot-new.png");
   mmm_screenshot_save (GTK_WIDGET (window), new_shot, NULL);
 
-  /* 9. Last: the guard before closing (the window is gone afterwards). */
+  /* 9. A sidecar: KPIs for both turn directions, and a grip left differs from right. */
+  g_autofree char *sidecar_path = g_build_filename (g_getenv ("MMM_DATADIR"), "setups",
+                                                    "sidecar.yaml", NULL);
+  g_clear_error (&error);
+  before = state->results;
+  CHECK (mmm_window_load_file (window, sidecar_path, &error), "%s", error ? error->message : "");
+  CHECK (test_wait_for_count (&state->results, before, TEST_TIMEOUT_S), "no sidecar result");
+  MmmResult *sidecar = mmm_window_get_result (window);
+  CHECK (sidecar != NULL && mmm_result_has_sides (sidecar), "sidecar result without sides");
+  if (sidecar != NULL && mmm_result_has_sides (sidecar))
+    {
+      const MmmKpis *left = mmm_result_get_side_kpis (sidecar, MMM_KPI_SIDE_LEFT);
+      const MmmKpis *right = mmm_result_get_side_kpis (sidecar, MMM_KPI_SIDE_RIGHT);
+      CHECK (left->limit.ay_g.available && right->limit.ay_g.available
+                 && left->limit.ay_g.value > 0 && right->limit.ay_g.value < 0,
+             "sidecar grip: left %g, right %g", left->limit.ay_g.value, right->limit.ay_g.value);
+    }
+  test_pump (0.2);
+  g_autofree char *sidecar_shot = test_output_path ("gui-screenshot-sidecar.png");
+  mmm_screenshot_save (GTK_WIDGET (window), sidecar_shot, NULL);
+
+  /* 10. Last: the guard before closing (the window is gone afterwards). */
   test_close_guard (state);
   return test_failures;
 }
