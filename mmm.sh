@@ -69,8 +69,8 @@ mmm_run_tests () {
 # Without one (ssh, CI): solve the bundled car into out/ and print its KPIs.
 mmm_main_job () {
   local setup="data/setups/fsae.yaml"
-  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x "$build_dir/src/mmm" ]; then
-    exec "$build_dir/src/mmm" --setup "$setup"
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x "$build_dir/src/app/mmm" ]; then
+    exec "$build_dir/src/app/mmm" --setup "$setup"
   fi
   "$build_dir/src/mmm-cli" run "$setup" --out out --plots png,pdf
   echo
@@ -108,7 +108,7 @@ case "$command" in
   gui)
     mmm_install_packages
     mmm_build "$build_dir"
-    exec "$build_dir/src/mmm" "$@"
+    exec "$build_dir/src/app/mmm" "$@"
     ;;
   -h|--help|help)
     sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'

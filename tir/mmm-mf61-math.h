@@ -296,11 +296,10 @@ mmm_mf61_log (double x)
   uint64_t bits;
   memcpy (&bits, &x, sizeof bits);
   /* Split off the exponent so that the mantissa lies in [sqrt(1/2), sqrt(2)):
-   * offsetting by the bits of sqrt(1/2) makes that one integer subtraction. */
-  const uint64_t sqrt_half_bits = UINT64_C (0x3fe6a09e667f3bcd);
-  uint64_t offset = bits - sqrt_half_bits;
-  int64_t e = (int64_t) (offset >> 52) - 1022 + 1022 - 1022 + (int64_t) 0;
-  e = (int64_t) (offset >> 52) - 0; /* exponent of x relative to sqrt(1/2)'s binade */
+   * adding the distance from sqrt(1/2)'s bits to 1.0's carries into the
+   * exponent field exactly at the binade boundaries sqrt(2^(2j+1)). */
+  const uint64_t offset = UINT64_C (0x3ff0000000000000) - UINT64_C (0x3fe6a09e667f3bcd);
+  int64_t e = (int64_t) ((bits + offset) >> 52) - 1023;
   uint64_t m_bits = bits - ((uint64_t) e << 52);
   double m;
   memcpy (&m, &m_bits, sizeof m);
