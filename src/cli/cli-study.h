@@ -1,0 +1,78 @@
+/* mmm-cli study: the parts shared by its files (private to src/cli).
+ *
+ * cli-study-run.c runs every variant of a sweep on a pool of threads,
+ * cli-study-kpi.c names the KPI columns (both sides of a sidecar),
+ * cli-study-plots.c draws the KPI plots and overlays, cli-study.c reads the
+ * command line and writes study.csv. */
+#pragma once
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "mmm-kpi-list.h"
+#include "mmm-plot.h"
+#include "mmm-run.h"
+#include "mmm-sidecar-kpi.h"
+#include "mmm-study.h"
+
+/* Scalar KPIs of one variant: a car's list, or a sidecar's with "left." and
+ * "right." prefixes and its extras. */
+#define MMM_CLI_STUDY_MAX_ITEMS (2 * MMM_KPI_LIST_MAX + 8)
+
+typedef struct
+{
+  bool ok;                  /* ran; otherwise error says why */
+  char error[1024];
+  int n_items;
+  MmmKpiItem *items;        /* MMM_CLI_STUDY_MAX_ITEMS, owned */
+  MmmPlotRun run;           /* for the overlays (mmm_plot_run_from_results), owned */
+  char run_name[160];
+} MmmCliStudyVariant;
+
+typedef struct
+{
+  const MmmStudy *study;
+  const MmmStudySweep *sweep;
+  int n_variants;
+  MmmCliStudyVariant *variants; /* n_variants, owned */
+  bool sidecar;
+} MmmCliStudyResult;
+
+/* Progress on the calling thread: done of total variants finished. */
+typedef void (*MmmCliStudyProgressFunc) (int done, int total, void *user_data);
+
+/* Runs every variant of sweep on n_threads workers (1: on the calling thread)
+ * into *result (free with mmm_cli_study_result_clear). keep_runs: keep the
+ * plot runs for overlays. A variant that fails is kept with its error; the
+ * call fails only when out of memory. */
+int mmm_cli_study_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_threads,
+                       bool keep_runs, MmmCliStudyProgressFunc progress, void *progress_data,
+                       MmmCliStudyResult *result);
+
+void mmm_cli_study_result_clear (MmmCliStudyResult *result);
+
+/* The KPI list of a run's results (cli-study-kpi.c): the car's or, when
+ * sidecar is not NULL, both sides and the grip ratios. Returns the number of
+ * items. */
+int mmm_cli_study_kpi_items (const MmmRunResult *run, const MmmSidecarKpis *sidecar,
+                             MmmKpiItem *items, int max);
+
+/* Resolves a KPI name of a study ("grip_g", or a list key such as
+ * "limit.ay_g") to the list keys to plot: one key for a car, "left." and
+ * "right." for a sidecar. Returns the number of keys (0: unknown, and
+ * *suggestion is the closest known name or NULL). */
+int mmm_cli_study_kpi_resolve (const char *name, bool sidecar, char keys[2][64],
+                               const char **suggestion);
+
+/* The study aliases, NULL-terminated pairs { alias, key }. */
+const char *const *mmm_cli_study_kpi_aliases (void);
+
+/* Writes study.csv of result to f. */
+int mmm_cli_study_write_csv (FILE *f, const MmmCliStudyResult *result);
+
+/* Writes the plots of result into dir: one per named KPI (KPI vs the first
+ * parameter, a line per value of the second; a heat map too for two
+ * parameters) and the overlaid stability-index and N–Ay diagrams. Prints
+ * the files written to out (may be NULL). Returns 0, or -1 after printing the
+ * error. */
+int mmm_cli_study_write_plots (const char *dir, const MmmCliStudyResult *result, FILE *out);
