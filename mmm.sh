@@ -46,9 +46,19 @@ mmm_install_packages () {
 mmm_build () {
   local dir=$1; shift
   if [ ! -f "$dir/build.ninja" ]; then
-    meson setup "$dir" --werror "$@" >/dev/null
+    local wipe=()
+    [ -d "$dir/meson-private" ] && wipe=(--wipe)  # an earlier setup failed half-way
+    local log
+    log=$(mktemp)
+    if ! meson setup "${wipe[@]}" "$dir" --werror "$@" >"$log" 2>&1; then
+      cat "$log" >&2
+      rm -f "$log"
+      mmm_log "meson setup of $dir failed (see above)"
+      exit 1
+    fi
+    rm -f "$log"
   fi
-  ninja -C "$dir" >/dev/null || { ninja -C "$dir"; exit 1; }
+  ninja -C "$dir" >/dev/null || { ninja -C "$dir"; mmm_log "build in $dir failed (see above)"; exit 1; }
 }
 
 # Runs meson test in DIR and prints its counts; returns non-zero on failure.
@@ -57,8 +67,14 @@ mmm_run_tests () {
   local log status=0
   log=$(mktemp)
   meson test -C "$dir" --print-errorlogs --num-processes 2 "$@" | tee "$log" || status=$?
-  local ok fail skip
+  local ok fail skip xfail
   ok=$(awk '/^Ok:/{print $2}' "$log"); fail=$(awk '/^Fail:/{print $2}' "$log")
+  # A test that must fail (a screenshot of a missing setup) and does is a pass.
+  xfail=$(awk '/^Expected Fail:/{print $3}' "$log")
+  ok=$(( ${ok:-0} + ${xfail:-0} ))
+  local xpass timeout
+  xpass=$(awk '/^Unexpected Pass:/{print $3}' "$log"); timeout=$(awk '/^Timeout:/{print $2}' "$log")
+  fail=$(( ${fail:-0} + ${xpass:-0} + ${timeout:-0} ))
   skip=$(awk '/^Skipped:/{print $2}' "$log")
   rm -f "$log"
   totals_ok=$(( totals_ok + ${ok:-0} )); totals_fail=$(( totals_fail + ${fail:-0} ))
