@@ -67,6 +67,7 @@ typedef struct {
   int in_block;          /* inside a `{ ... }` table */
   int skipping_section;  /* inside [SHAPE] or another table section */
   int key_line[MMM_TIR_KEY_COUNT];
+  int blank_line[MMM_TIR_KEY_COUNT]; /* line of a `KEY =` with no value, 0 if none */
   int fittyp_line;
   int tyreside_line;
 } MmmTirParser;
@@ -300,6 +301,52 @@ mmm_tir_parser_value (MmmTirParser *parser, const char *line_start, MmmTirSpan r
   return MMM_OK;
 }
 
+static void
+mmm_tir_parser_note_unknown (MmmTirParams *params, const char *key)
+{
+  params->n_unknown_keys++;
+  size_t used = strlen (params->unknown_keys);
+  size_t room = sizeof params->unknown_keys - used;
+  if (room > strlen (key) + 8)
+    snprintf (params->unknown_keys + used, room, "%s%s", used ? ", " : "", key);
+  else if (room > 5 && strstr (params->unknown_keys, "...") == NULL)
+    snprintf (params->unknown_keys + used, room, ", ...");
+}
+
+/* Lists every absent required key in one message, so a truncated file is
+ * fixed in one go rather than key by key. */
+static MmmStatus
+mmm_tir_parser_missing_required (MmmTirParser *parser)
+{
+  char names[MMM_ERROR_MESSAGE_MAX / 2] = "";
+  int first = -1, count = 0;
+  for (int i = 0; i < MMM_TIR_KEY_COUNT; i++)
+    {
+      if (parser->key_line[i] || mmm_tir_keys[i].kind != MMM_TIR_REQUIRED)
+        continue;
+      if (parser->blank_line[i])
+        return mmm_error_set (parser->error, MMM_ERROR_MISSING, parser->name,
+                              parser->blank_line[i], 0, mmm_tir_keys[i].name,
+                              "required key has no value");
+      if (first < 0)
+        first = i;
+      size_t used = strlen (names);
+      if (count > 0 && used + 2 < sizeof names)
+        snprintf (names + used, sizeof names - used, ", ");
+      used = strlen (names);
+      snprintf (names + used, sizeof names - used, "%s", mmm_tir_keys[i].name);
+      count++;
+    }
+  if (first < 0)
+    return MMM_OK;
+  if (count == 1)
+    return mmm_error_set (parser->error, MMM_ERROR_MISSING, parser->name, 0, 0,
+                          mmm_tir_keys[first].name, "required key missing (expected in [%s])",
+                          mmm_tir_keys[first].section);
+  return mmm_error_set (parser->error, MMM_ERROR_MISSING, parser->name, 0, 0,
+                        mmm_tir_keys[first].name, "%d required keys missing: %s", count, names);
+}
+
 static MmmStatus
 mmm_tir_parser_assignment (MmmTirParser *parser, const char *line_start, MmmTirSpan text)
 {
@@ -345,7 +392,7 @@ mmm_tir_parser_assignment (MmmTirParser *parser, const char *line_start, MmmTirS
       /* Quoted values are descriptive strings (PROPERTY_FILE_FORMAT, FUNCTION_NAME);
        * an unquoted unknown key is a coefficient mmm does not use. */
       if (!quoted)
-        parser->params->n_unknown_keys++;
+        mmm_tir_parser_note_unknown (parser->params, key);
       return MMM_OK;
     }
   if (parser->key_line[index])
@@ -353,7 +400,12 @@ mmm_tir_parser_assignment (MmmTirParser *parser, const char *line_start, MmmTirS
                           key_column, mmm_tir_keys[index].name, "given twice (first on line %d)",
                           parser->key_line[index]);
   if (value[0] == '\0' && !quoted)
-    return MMM_OK; /* blank value, as TTC-derived files have: treated as absent */
+    {
+      /* TTC-derived files leave values blank: absent, but remembered so that a
+       * blank required key is reported at its line. */
+      parser->blank_line[index] = parser->line;
+      return MMM_OK;
+    }
   double v;
   if (quoted || !mmm_tir_parse_number (value, &v))
     return mmm_error_set (parser->error, MMM_ERROR_TYPE, parser->name, parser->line,
@@ -402,14 +454,13 @@ mmm_tir_parser_finish (MmmTirParser *parser)
   if (!parser->fittyp_line)
     return mmm_error_set (parser->error, MMM_ERROR_MISSING, parser->name, 0, 0, "FITTYP",
                           "missing: mmm needs a Magic Formula 6.1 file with FITTYP = 61 in [MODEL]");
+  MmmStatus missing = mmm_tir_parser_missing_required (parser);
+  if (missing != MMM_OK)
+    return missing;
   for (int i = 0; i < MMM_TIR_KEY_COUNT; i++)
     {
       if (parser->key_line[i])
         continue;
-      if (mmm_tir_keys[i].kind == MMM_TIR_REQUIRED)
-        return mmm_error_set (parser->error, MMM_ERROR_MISSING, parser->name, 0, 0,
-                              mmm_tir_keys[i].name, "required key missing (expected in [%s])",
-                              mmm_tir_keys[i].section);
       mmm_tir_params_set (p, i, mmm_tir_keys[i].default_value);
       p->defaulted[i] = true;
       p->n_defaulted++;
@@ -418,8 +469,13 @@ mmm_tir_parser_finish (MmmTirParser *parser)
   if (!parser->key_line[MMM_TIR_KEY_INFLPRES])
     p->INFLPRES = p->NOMPRES;
 
-  static const MmmTirKeyIndex positive[] = { MMM_TIR_KEY_UNLOADED_RADIUS, MMM_TIR_KEY_FNOMIN,
-                                             MMM_TIR_KEY_NOMPRES };
+  /* A zero or negative peak, stiffness or shape scaling factor leaves a tyre
+   * with no grip or no cornering stiffness: a typo, not a setting. */
+  static const MmmTirKeyIndex positive[] = {
+    MMM_TIR_KEY_UNLOADED_RADIUS, MMM_TIR_KEY_FNOMIN, MMM_TIR_KEY_NOMPRES, MMM_TIR_KEY_LFZO,
+    MMM_TIR_KEY_LMUX,  MMM_TIR_KEY_LMUY,  MMM_TIR_KEY_LKX,  MMM_TIR_KEY_LKY,
+    MMM_TIR_KEY_LCX,   MMM_TIR_KEY_LCY,
+  };
   for (size_t i = 0; i < sizeof positive / sizeof positive[0]; i++)
     if (!(mmm_tir_params_get (p, positive[i]) > 0))
       return mmm_error_set (parser->error, MMM_ERROR_RANGE, parser->name,

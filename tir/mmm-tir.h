@@ -42,6 +42,8 @@ typedef struct {
   bool defaulted[MMM_TIR_KEY_COUNT];
   int n_defaulted;
   int n_unknown_keys;    /* keys in the file that mmm does not use (kept out, not an error) */
+  /* The first of them by name, comma-separated, for `tyre info` ("" if none). */
+  char unknown_keys[256];
 } MmmTirParams;
 
 typedef struct {

@@ -212,7 +212,7 @@ mmm_cli_tyre_info (int argc, char **argv)
                 info->section);
       }
   if (p.n_unknown_keys > 0)
-    printf ("Unknown keys:  %d (not used by mmm)\n", p.n_unknown_keys);
+    printf ("Unknown keys:  %d (not used by mmm): %s\n", p.n_unknown_keys, p.unknown_keys);
   printf ("Not modelled:  turn slip; rolling radius, deflection and relaxation lengths\n");
   return 0;
 }

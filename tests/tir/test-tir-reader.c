@@ -143,6 +143,7 @@ mmm_test_syntax_variants (void)
   MMM_CHECK (p.QDZ1 == 0.08);
   MMM_CHECK (p.INFLPRES == 83000); /* blank means absent */
   MMM_CHECK (p.n_unknown_keys == 1);
+  MMM_CHECK (strcmp (p.unknown_keys, "SOME_VENDOR_KEY") == 0);
 }
 
 typedef struct {
@@ -165,6 +166,11 @@ mmm_test_errors (void)
     { "PDY1 = 1.6", "PDY1 = 'x'", MMM_ERROR_TYPE, "PDY1", "PDY1", "not a number" },
     { "PDY1 = 1.6", "PDY1 = 1.6\nPDY1 = 1.7", MMM_ERROR_DUPLICATE, "PDY1", "PDY1 = 1.7", "line" },
     { "PDY1 = 1.6\n", "", MMM_ERROR_MISSING, "PDY1", NULL, "LATERAL_COEFFICIENTS" },
+    { "PDY1 = 1.6", "PDY1 =", MMM_ERROR_MISSING, "PDY1", "PDY1 =", "no value" },
+    { "PDY1 = 1.6\nPKY1 = -30\n", "", MMM_ERROR_MISSING, "PDY1", NULL,
+      "2 required keys missing: PDY1, PKY1" },
+    { "PCX1 = 1.6", "PCX1 = 1.6\n[SCALING_COEFFICIENTS]\nLMUY = 0", MMM_ERROR_RANGE, "LMUY",
+      "LMUY = 0", "greater than zero" },
     { "LENGTH = 'meter'", "LENGTH = 'mm'", MMM_ERROR_UNSUPPORTED, "LENGTH", "LENGTH", "'mm'" },
     { "ANGLE = 'radians'", "ANGLE = 'deg'", MMM_ERROR_UNSUPPORTED, "ANGLE", "ANGLE", "SI" },
     { "FNOMIN = 700", "FNOMIN = -700", MMM_ERROR_RANGE, "FNOMIN", "FNOMIN", "greater than zero" },
