@@ -4,7 +4,10 @@ mmm_tir_sources = files(
   'mmm-mf61.c',
 )
 
+# -fno-math-errno: sqrt becomes one instruction (no errno path); results are
+# unchanged, since sqrt is correctly rounded either way.
 mmm_tir_lib = static_library('mmm-tir', mmm_tir_sources,
+  c_args: cc.get_supported_arguments('-fno-math-errno'),
   dependencies: [m_dep],
 )
 

@@ -22,13 +22,71 @@
 #include <stdint.h>
 #include <string.h>
 
+/* Inlined into every caller: a call would also spill every live floating-point
+ * register (all are caller-saved on x86-64), and the evaluation holds many. */
+#if defined(__GNUC__)
+#define MMM_MF61_INLINE inline __attribute__ ((always_inline))
+#else
+#define MMM_MF61_INLINE inline
+#endif
+
+/* The libm fallbacks (huge, infinite and NaN arguments) are out of line and
+ * marked cold, so that the compiler lays the hot path out contiguously. */
+#if defined(__GNUC__)
+#define MMM_MF61_COLD __attribute__ ((cold, noinline, unused))
+#else
+#define MMM_MF61_COLD inline
+#endif
+
+static MMM_MF61_COLD double
+mmm_mf61_libm_atan (double x)
+{
+  return atan (x);
+}
+
+static MMM_MF61_COLD double
+mmm_mf61_libm_sin (double x)
+{
+  return sin (x);
+}
+
+static MMM_MF61_COLD double
+mmm_mf61_libm_cos (double x)
+{
+  return cos (x);
+}
+
+static MMM_MF61_COLD double
+mmm_mf61_libm_tan (double x)
+{
+  return tan (x);
+}
+
+static MMM_MF61_COLD double
+mmm_mf61_libm_exp (double x)
+{
+  return exp (x);
+}
+
+static MMM_MF61_COLD double
+mmm_mf61_libm_log (double x)
+{
+  return log (x);
+}
+
+static MMM_MF61_COLD double
+mmm_mf61_libm_pow (double x, double y)
+{
+  return pow (x, y);
+}
+
 /* atan nodes: |x| rounded to 5 significant bits, from 2^-10 up to 2^11. */
 #define MMM_MF61_ATAN_RAW_MIN ((uint64_t) (1023 - 10) << 4)
 #define MMM_MF61_ATAN_RAW_MAX ((uint64_t) (1023 + 11) << 4)
 
 /* atan(c) for the nodes c = 2^e (1 + j/16), e = -10..10, j = 0..15, correctly
  * rounded (computed to 60 digits); entry 0 is the node c = 0. */
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_atan_node (unsigned index)
 {
   /* clang-format off */
@@ -123,7 +181,7 @@ mmm_mf61_atan_node (unsigned index)
   return nodes[index];
 }
 
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_atan (double x)
 {
   double a = fabs (x);
@@ -133,7 +191,7 @@ mmm_mf61_atan (double x)
    * into the exponent included; the top 16 bits are then the node, exactly. */
   uint64_t raw = (bits + ((uint64_t) 1 << 47)) >> 48;
   if (raw >= MMM_MF61_ATAN_RAW_MAX)
-    return atan (x); /* |x| > 2^11, infinities, NaN: rare, leave them to libm */
+    return mmm_mf61_libm_atan (x); /* |x| > 2^11, infinities, NaN: rare, leave them to libm */
   /* Below 2^-10 the node is 0 (t = |x|). Integer selects: no branch. */
   int in_table = raw >= MMM_MF61_ATAN_RAW_MIN;
   uint64_t node_bits = in_table ? raw << 48 : 0;
@@ -144,7 +202,7 @@ mmm_mf61_atan (double x)
    * the series to t^7 leaves at most 7e-18, below 1/4 ulp of atan(c) */
   double t = (a - c) / (1.0 + a * c);
   double z = t * t;
-  double poly = -1.0 / 3 + z * (1.0 / 5 + z * (-1.0 / 7));
+  double poly = (-1.0 / 3 + z * (1.0 / 5)) + (z * z) * (-1.0 / 7); /* Estrin: shorter chain */
   double r = mmm_mf61_atan_node (index) + (t + t * z * poly);
   return copysign (r, x);
 }
@@ -152,7 +210,7 @@ mmm_mf61_atan (double x)
 /* sin r and cos r for |r| <= pi/2: Taylor series to r^21 and r^20; the first
  * term left out is below 2e-17 at pi/2. Terms paired (Estrin) to shorten the
  * dependency chain. */
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_sin_reduced (double r)
 {
   double z = r * r;
@@ -167,7 +225,7 @@ mmm_mf61_sin_reduced (double r)
   return r + r * z * poly;
 }
 
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_cos_reduced (double r)
 {
   double z = r * r;
@@ -195,7 +253,7 @@ mmm_mf61_cos_reduced (double r)
 
 /* x = n pi + r with |r| <= pi/2; returns -1 or +1 = (-1)^n, the sign of sin and
  * cos of x relative to those of r. |x| must be below MMM_MF61_TRIG_MAX. */
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_trig_reduce (double x, double *r)
 {
   static const double parity_sign[2] = { 1.0, -1.0 };
@@ -207,21 +265,21 @@ mmm_mf61_trig_reduce (double x, double *r)
   return parity_sign[bits & 1];
 }
 
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_sin (double x)
 {
   if (!(fabs (x) < MMM_MF61_TRIG_MAX))
-    return sin (x); /* huge, infinite or NaN: libm */
+    return mmm_mf61_libm_sin (x); /* huge, infinite or NaN: libm */
   double r;
   double sign = mmm_mf61_trig_reduce (x, &r);
   return sign * mmm_mf61_sin_reduced (r);
 }
 
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_cos (double x)
 {
   if (!(fabs (x) < MMM_MF61_TRIG_MAX))
-    return cos (x);
+    return mmm_mf61_libm_cos (x);
   double r;
   double sign = mmm_mf61_trig_reduce (x, &r);
   return sign * mmm_mf61_cos_reduced (r);
@@ -229,11 +287,11 @@ mmm_mf61_cos (double x)
 
 /* tan has period pi: no sign to fix. Beyond pi/4 it is the cotangent of
  * pi/2 - |r|, so cos near its zero keeps its relative accuracy. */
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_tan (double x)
 {
   if (!(fabs (x) < MMM_MF61_TRIG_MAX))
-    return tan (x);
+    return mmm_mf61_libm_tan (x);
   double r;
   mmm_mf61_trig_reduce (x, &r);
   if (fabs (r) <= M_PI_4)
@@ -260,11 +318,11 @@ mmm_mf61_tan (double x)
 #define MMM_MF61_LN2_HI 6.93147180369123816490e-01
 #define MMM_MF61_LN2_LO 1.90821492927058770002e-10
 
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_exp (double x)
 {
   if (!(fabs (x) < 700.0))
-    return exp (x);
+    return mmm_mf61_libm_exp (x);
   double shifted = x * M_LOG2E + MMM_MF61_ROUND_SHIFTER;
   double k = shifted - MMM_MF61_ROUND_SHIFTER;
   double r = (x - k * MMM_MF61_LN2_HI) - k * MMM_MF61_LN2_LO;
@@ -278,7 +336,7 @@ mmm_mf61_exp (double x)
   double d = 1.0 / 40320 + r * (1.0 / 362880);
   double e = 1.0 / 3628800 + r * (1.0 / 39916800);
   double f = 1.0 / 479001600 + r * (1.0 / 6227020800.0);
-  double poly = (a + z * b) + z2 * (c + z * d) + z4 * ((e + z * f));
+  double poly = (a + z * b) + z2 * (c + z * d) + z4 * (e + z * f);
   double expm1_r = r + z * poly;
   /* 2^k, |k| <= 1010: a normal number built from its exponent bits */
   int64_t ki = (int64_t) k;
@@ -288,11 +346,11 @@ mmm_mf61_exp (double x)
   return (1.0 + expm1_r) * scale;
 }
 
-static inline double
+static MMM_MF61_INLINE double
 mmm_mf61_log (double x)
 {
   if (!(x >= 0x1p-1022 && x <= 0x1.fffffffffffffp1023))
-    return log (x);
+    return mmm_mf61_libm_log (x);
   uint64_t bits;
   memcpy (&bits, &x, sizeof bits);
   /* Split off the exponent so that the mantissa lies in [sqrt(1/2), sqrt(2)):
@@ -317,4 +375,40 @@ mmm_mf61_log (double x)
   double log_m = f - s * (f - r);
   double ed = (double) e;
   return ed * MMM_MF61_LN2_HI + (ed * MMM_MF61_LN2_LO + log_m);
+}
+
+/* x^y for x > 0 as exp(y log x): the load and pressure exponents QSY7 and QSY8
+ * of My (A48), where a relative error of a few ulp times |y log x| is far
+ * below the model's. x <= 0, infinities and NaN go to libm's pow, whose
+ * special cases (0^y, negative bases) this form does not reproduce. */
+static MMM_MF61_INLINE double
+mmm_mf61_pow (double x, double y)
+{
+  if (!(x > 0 && x <= 0x1.fffffffffffffp1023))
+    return mmm_mf61_libm_pow (x, y);
+  return mmm_mf61_exp (y * mmm_mf61_log (x));
+}
+
+/* sin and cos for |x| <= pi, the outer shapes sin/cos(C atan w) of shape
+ * factors |C| < 2: folding about pi/2 (pi - |x|, exact by Sterbenz for
+ * |x| >= pi/2, plus pi's low part) replaces the general reduction. Accurate as
+ * mmm_mf61_sin/cos; NaN propagates. */
+static MMM_MF61_INLINE double
+mmm_mf61_sin_pi (double x)
+{
+  double a = fabs (x);
+  double b = (MMM_MF61_TRIG_PI_1 - a) + MMM_MF61_TRIG_PI_2;
+  double r = a < b ? a : b; /* sin(pi - a) = sin(a) */
+  return copysign (mmm_mf61_sin_reduced (r), x);
+}
+
+static MMM_MF61_INLINE double
+mmm_mf61_cos_pi (double x)
+{
+  double a = fabs (x);
+  double b = (MMM_MF61_TRIG_PI_1 - a) + MMM_MF61_TRIG_PI_2;
+  double r = a < b ? a : b;
+  /* cos(pi - a) = -cos(a); the sign of pi/2 - a is wrong only where |cos| is
+   * below 1e-16 */
+  return copysign (mmm_mf61_cos_reduced (r), b - a);
 }

@@ -30,7 +30,9 @@ enum {
   MMM_MF61_C_RVY5,
   MMM_MF61_N_SHAPES
 };
-enum { MMM_MF61_SHAPE_GENERAL = 0, MMM_MF61_SHAPE_ONE, MMM_MF61_SHAPE_TWO };
+/* GENERAL: any C; ONE, TWO: C = 1, 2 (algebraic forms); FOLD: 0 < |C| < 2, so that
+ * |C atan w| < pi and sin/cos need no general argument reduction. */
+enum { MMM_MF61_SHAPE_GENERAL = 0, MMM_MF61_SHAPE_ONE, MMM_MF61_SHAPE_TWO, MMM_MF61_SHAPE_FOLD };
 
 /* A tyre ready for evaluation: the file's parameters plus load- and
  * speed-independent quantities computed once by mmm_mf61_prepare(). */
