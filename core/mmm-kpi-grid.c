@@ -2,6 +2,8 @@
  * N = 0 crossings (MODEL.md §11). */
 #include "mmm-kpi.h"
 
+#include "mmm-i18n.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -9,7 +11,7 @@ MmmKpiValue
 mmm_kpi_value (double value)
 {
   if (!isfinite (value))
-    return mmm_kpi_unavailable ("the value is not finite");
+    return mmm_kpi_unavailable (MMM_N_ ("the value is not finite"));
   MmmKpiValue v = { true, value, NULL };
   return v;
 }
@@ -44,7 +46,7 @@ mmm_kpi_derivatives_set (MmmKpiDerivatives *d, bool along_delta, double dn, doub
   *per_deg_cn = mmm_kpi_value (dn / dx / mgl);
   if (day == 0)
     {
-      *per_g = *per_g_cn = mmm_kpi_unavailable ("Ay does not change along the line");
+      *per_g = *per_g_cn = mmm_kpi_unavailable (MMM_N_ ("Ay does not change along the line"));
       return;
     }
   double slope = dn / day * MMM_GRAVITY_MPS2;
@@ -60,7 +62,7 @@ mmm_kpi_grid_derivatives (const MmmGrid *grid, int j, int k, MmmKpiDerivatives *
   const MmmPoint *c = mmm_grid_point (grid, j, k);
   if (!mmm_point_is_valid (c))
     {
-      mmm_kpi_derivatives_unavailable (d, "the point is not valid");
+      mmm_kpi_derivatives_unavailable (d, MMM_N_ ("the point is not valid"));
       return;
     }
   for (int axis = 0; axis < 2; axis++)
@@ -82,7 +84,8 @@ mmm_kpi_grid_derivatives (const MmmGrid *grid, int j, int k, MmmKpiDerivatives *
       if (a == b)
         {
           const char *why
-              = along_delta ? "no valid neighbour along δ" : "no valid neighbour along β";
+              = along_delta ? MMM_N_ ("no valid neighbour along δ")
+                            : MMM_N_ ("no valid neighbour along β");
           MmmKpiValue u = mmm_kpi_unavailable (why);
           if (along_delta)
             d->control_nm_per_deg = d->control_cn_per_deg = d->dn_day_iso_beta_nm_per_g
@@ -105,7 +108,7 @@ mmm_kpi_solve_derivatives (const MmmSolver *solver, double delta_deg, double bet
   memset (d, 0, sizeof *d);
   if (solver == NULL)
     {
-      mmm_kpi_derivatives_unavailable (d, "needs fresh solves, and no solver was given");
+      mmm_kpi_derivatives_unavailable (d, MMM_N_ ("needs fresh solves, and no solver was given"));
       return;
     }
   const MmmVehicleModel *model = solver->model;
@@ -123,7 +126,7 @@ mmm_kpi_solve_derivatives (const MmmSolver *solver, double delta_deg, double bet
       if (!mmm_point_is_valid (a) || !mmm_point_is_valid (b))
         {
           MmmKpiDerivatives tmp;
-          mmm_kpi_derivatives_unavailable (&tmp, "a fresh solve beside the point failed");
+          mmm_kpi_derivatives_unavailable (&tmp, MMM_N_ ("a fresh solve beside the point failed"));
           if (along_delta)
             {
               d->control_nm_per_deg = tmp.control_nm_per_deg;

@@ -3,13 +3,16 @@
  * "furthest into the turn". */
 #include "mmm-kpi.h"
 
+#include "mmm-i18n.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define MMM_DEG (M_PI / 180.0)
 
-static const char *const mmm_kpi_no_solver = "needs the vehicle model, and no solver was given";
+static const char *const mmm_kpi_no_solver
+    = MMM_N_ ("needs the vehicle model, and no solver was given");
 
 /* The inputs with the side they are computed for. */
 typedef struct
@@ -130,7 +133,8 @@ mmm_kpi_extremes (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
   if (lj < 0)
     {
       const char *why
-          = s > 0 ? "no valid point with Ay > 0 on the grid" : "no valid point with Ay < 0 on the grid";
+          = s > 0 ? MMM_N_ ("no valid point with Ay > 0 on the grid")
+                  : MMM_N_ ("no valid point with Ay < 0 on the grid");
       mmm_kpi_location_unavailable (&kpis->limit, why);
       MmmKpiDerivatives *d = &kpis->limit_derivatives;
       MmmKpiValue u = mmm_kpi_unavailable (why);
@@ -148,8 +152,8 @@ mmm_kpi_extremes (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
       mmm_kpi_car_state_set (&kpis->limit_state, grid, p);
     }
 
-  const char *no_valid = "no valid point on the grid";
-  const char *no_izz = "the yaw inertia I_zz is not given";
+  const char *no_valid = MMM_N_ ("no valid point on the grid");
+  const char *no_izz = MMM_N_ ("the yaw inertia I_zz is not given");
   if (xj < 0)
     {
       mmm_kpi_location_unavailable (&kpis->yaw_max, no_valid);
@@ -179,8 +183,8 @@ mmm_kpi_crossing (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
   const double s = mmm_kpi_sign (in);
   int total = mmm_kpi_grid_crossings (grid, NULL, 0);
   kpis->n_crossings = total;
-  const char *none = s > 0 ? "N changes sign nowhere on the grid at Ay > 0"
-                           : "N changes sign nowhere on the grid at Ay < 0";
+  const char *none = s > 0 ? MMM_N_ ("N changes sign nowhere on the grid at Ay > 0")
+                           : MMM_N_ ("N changes sign nowhere on the grid at Ay < 0");
   MmmKpiCrossing *all = total > 0 ? malloc ((size_t)total * sizeof *all) : NULL;
   int best = -1;
   if (all != NULL)
@@ -191,7 +195,7 @@ mmm_kpi_crossing (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
           best = i;
     }
   else if (total > 0)
-    none = "out of memory for the grid's crossings";
+    none = MMM_N_ ("out of memory for the grid's crossings");
   if (best < 0)
     {
       mmm_kpi_location_unavailable (&kpis->crossing, none);
@@ -215,7 +219,7 @@ mmm_kpi_crossing (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
   mmm_solver_solve (in->solver, c.delta_deg, c.beta_deg, &guess, &p, NULL);
   if (!mmm_point_is_valid (&p))
     {
-      const char *why = "the fresh solve at the crossing failed";
+      const char *why = MMM_N_ ("the fresh solve at the crossing failed");
       kpis->crossing.n_nm = kpis->crossing.cn = mmm_kpi_unavailable (why);
       kpis->crossing_ay_fresh_mps2 = mmm_kpi_unavailable (why);
       return;
@@ -234,7 +238,7 @@ mmm_kpi_steady (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
   const char *why = NULL;
   int best = -1;
   if (line == NULL)
-    why = "the steady-state line was not solved";
+    why = MMM_N_ ("the steady-state line was not solved");
   else
     {
       for (int i = 0; i < line->n_points; i++)
@@ -242,8 +246,8 @@ mmm_kpi_steady (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
             && (best < 0 || s * line->points[i].ay_mps2 > s * line->points[best].ay_mps2))
           best = i;
       if (best < 0)
-        why = s > 0 ? "the steady-state line has no point with Ay > 0"
-                    : "the steady-state line has no point with Ay < 0";
+        why = s > 0 ? MMM_N_ ("the steady-state line has no point with Ay > 0")
+                    : MMM_N_ ("the steady-state line has no point with Ay < 0");
     }
   if (why != NULL)
     {
@@ -264,11 +268,12 @@ mmm_kpi_steady (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
   mmm_kpi_location_set (&kpis->steady, sp->delta_deg, sp->beta_deg, sp->ay_mps2, sp->n_residual_nm,
                         mgl, at_edge);
   kpis->steady_yaw_rate_radps = mmm_kpi_value (sp->yaw_rate_radps);
-  kpis->steady_radius_m = sp->radius_available ? mmm_kpi_value (sp->radius_m)
-                                               : mmm_kpi_unavailable ("straight running: r = 0");
+  kpis->steady_radius_m = sp->radius_available
+                              ? mmm_kpi_value (sp->radius_m)
+                              : mmm_kpi_unavailable (MMM_N_ ("straight running: r = 0"));
   kpis->steady_stability_index_per_g
       = sp->si_available ? mmm_kpi_value (sp->stability_index_per_g)
-                         : mmm_kpi_unavailable ("the fresh solves at β ± 0.05° failed");
+                         : mmm_kpi_unavailable (MMM_N_ ("the fresh solves at β ± 0.05° failed"));
   mmm_kpi_solve_derivatives (in->solver, sp->delta_deg, sp->beta_deg, sp->ay_mps2,
                              0.5 * in->grid->delta_step_deg, 0.5 * in->grid->beta_step_deg,
                              &kpis->steady_derivatives);
@@ -284,7 +289,7 @@ mmm_kpi_ride (const MmmKpiJob *in, MmmKpis *kpis)
   if (solver == NULL)
     why = mmm_kpi_no_solver;
   else if (solver->model->type != MMM_VEHICLE_CAR)
-    why = "roll stiffness and TLLTD are car quantities";
+    why = MMM_N_ ("roll stiffness and TLLTD are car quantities");
   if (why != NULL)
     {
       MmmKpiValue u = mmm_kpi_unavailable (why);
@@ -302,8 +307,9 @@ mmm_kpi_ride (const MmmKpiJob *in, MmmKpis *kpis)
           = mmm_kpi_value (mmm_car_model_roll_gradient (car) * MMM_GRAVITY_MPS2 / MMM_DEG);
       double gf, gr;
       mmm_car_model_transfer_gradients (car, &gf, &gr);
-      kpis->tlltd_percent = gf + gr != 0 ? mmm_kpi_value (100 * gf / (gf + gr))
-                                         : mmm_kpi_unavailable ("no lateral load transfer");
+      kpis->tlltd_percent = gf + gr != 0
+                                ? mmm_kpi_value (100 * gf / (gf + gr))
+                                : mmm_kpi_unavailable (MMM_N_ ("no lateral load transfer"));
       kpis->roll_stiffness_front_nm_per_deg
           = mmm_kpi_value (car->params.roll_stiffness_front_nm_per_rad * MMM_DEG);
       kpis->roll_stiffness_rear_nm_per_deg
@@ -316,7 +322,7 @@ mmm_kpi_ride (const MmmKpiJob *in, MmmKpis *kpis)
   why = NULL;
   const MmmSteadyStateLine *line = in->line;
   if (line == NULL)
-    why = "the steady-state line was not solved";
+    why = MMM_N_ ("the steady-state line was not solved");
   double sx = 0, sy = 0, sxx = 0, sxy = 0, sys = 0, sxys = 0;
   int n = 0;
   if (line != NULL)
@@ -336,11 +342,11 @@ mmm_kpi_ride (const MmmKpiJob *in, MmmKpis *kpis)
         }
       kpis->understeer_points = n;
       if (n < 3)
-        why = "fewer than three steady-state points with |Ay| <= 0.3 g";
+        why = MMM_N_ ("fewer than three steady-state points with |Ay| <= 0.3 g");
     }
   double den = n * sxx - sx * sx;
   if (why == NULL && !(den > 0))
-    why = "the steady-state points within 0.3 g all have the same Ay";
+    why = MMM_N_ ("the steady-state points within 0.3 g all have the same Ay");
   if (why != NULL)
     {
       kpis->understeer_gradient_road_deg_per_g = mmm_kpi_unavailable (why);
@@ -356,7 +362,7 @@ mmm_kpi_ride (const MmmKpiJob *in, MmmKpis *kpis)
       = mmm_kpi_value ((slope_road - kinematic) * to_deg_per_g);
   if (solver == NULL || solver->model->steer_slope == 0)
     kpis->understeer_gradient_steer_deg_per_g = mmm_kpi_unavailable (
-        solver == NULL ? mmm_kpi_no_solver : "the steering map has no slope at δ = 0");
+        solver == NULL ? mmm_kpi_no_solver : MMM_N_ ("the steering map has no slope at δ = 0"));
   else
     kpis->understeer_gradient_steer_deg_per_g
         = mmm_kpi_value ((slope_steer - kinematic / solver->model->steer_slope) * to_deg_per_g);

@@ -1,6 +1,8 @@
 /* A sidecar's two-sided KPIs, MODEL.md §10-§11. */
 #include "mmm-sidecar-kpi.h"
 
+#include "mmm-i18n.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -18,11 +20,11 @@ static MmmKpiValue
 mmm_sidecar_kpi_ratio (const MmmKpiValue *left, const MmmKpiValue *right)
 {
   if (!left->available)
-    return mmm_kpi_unavailable ("no left-turn grip");
+    return mmm_kpi_unavailable (MMM_N_ ("no left-turn grip"));
   if (!right->available)
-    return mmm_kpi_unavailable ("no right-turn grip");
+    return mmm_kpi_unavailable (MMM_N_ ("no right-turn grip"));
   if (right->value == 0)
-    return mmm_kpi_unavailable ("no right-turn grip");
+    return mmm_kpi_unavailable (MMM_N_ ("no right-turn grip"));
   return mmm_kpi_value (fabs (left->value / right->value));
 }
 
@@ -57,7 +59,7 @@ mmm_sidecar_kpi_compute (const MmmKpiInputs *inputs, MmmSidecarKpis *kpis, MmmEr
       bool found
           = mmm_sidecar_model_tip_limit (sc, solver->terms.downforce_n, side ? -1 : 1, &ay, &wheel);
       MmmKpiValue v = found ? mmm_kpi_value (ay)
-                            : mmm_kpi_unavailable ("no wheel lifts below 5 g");
+                            : mmm_kpi_unavailable (MMM_N_ ("no wheel lifts below 5 g"));
       MmmKpiValue vg = found ? mmm_kpi_value (ay / g) : v;
       if (side == 0)
         kpis->tip_limit_left_mps2 = v, kpis->tip_limit_left_g = vg,

@@ -1,6 +1,8 @@
 /* The straight-line trim by 2-D Newton, MODEL.md §10. */
 #include "mmm-sidecar-trim.h"
 
+#include "mmm-i18n.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -41,7 +43,7 @@ mmm_sidecar_trim_solve (const MmmSolver *solver, MmmSidecarTrim *trim)
   trim->pull_ay_mps2 = ay;
   if (!trim->pull_available)
     {
-      trim->reason = "the solve at δ = β = 0 failed";
+      trim->reason = MMM_N_ ("the solve at δ = β = 0 failed");
       return;
     }
 
@@ -68,7 +70,7 @@ mmm_sidecar_trim_solve (const MmmSolver *solver, MmmSidecarTrim *trim)
           || !mmm_trim_eval (solver, d, b + h, &ay_bp, &n_bp, NULL)
           || !mmm_trim_eval (solver, d, b - h, &ay_bm, &n_bm, NULL))
         {
-          trim->reason = "a solve next to the trim failed";
+          trim->reason = MMM_N_ ("a solve next to the trim failed");
           return;
         }
       double j11 = (ay_dp - ay_dm) / (2 * h), j12 = (ay_bp - ay_bm) / (2 * h);
@@ -76,7 +78,8 @@ mmm_sidecar_trim_solve (const MmmSolver *solver, MmmSidecarTrim *trim)
       double det = j11 * j22 - j12 * j21;
       if (!(fabs (det) > 0) || !isfinite (det))
         {
-          trim->reason = "the diagram is singular at the trim (∂(Ay, N)/∂(δ, β) = 0)";
+          trim->reason
+              = MMM_N_ ("the diagram is singular at the trim (∂(Ay, N)/∂(δ, β) = 0)");
           return;
         }
       double dd = -(j22 * ay - j12 * n) / det;
@@ -101,10 +104,10 @@ mmm_sidecar_trim_solve (const MmmSolver *solver, MmmSidecarTrim *trim)
         }
       if (!improved)
         {
-          trim->reason = "Newton's iteration stalled before Ay = N = 0";
+          trim->reason = MMM_N_ ("Newton's iteration stalled before Ay = N = 0");
           return;
         }
       d = nd, b = nb, ay = nay, n = nn;
     }
-  trim->reason = "Newton's iteration did not converge";
+  trim->reason = MMM_N_ ("Newton's iteration did not converge");
 }

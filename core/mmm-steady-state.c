@@ -1,6 +1,8 @@
 /* The steady-state line by continuation in δ, MODEL.md §11. */
 #include "mmm-steady-state.h"
 
+#include "mmm-i18n.h"
+
 #include "mmm-sidecar-trim.h"
 
 #include <math.h>
@@ -208,7 +210,7 @@ mmm_ss_walk (const MmmSolver *solver, const MmmSimulation *sim, const MmmSteadyS
   if (limit_deg == trim->delta_deg)
     {
       *at_limit = true;
-      return "the grid's steer range ends at the trim";
+      return MMM_N_ ("the grid's steer range ends at the trim");
     }
   /* copies: the list may move when it grows */
   MmmSteadyStatePoint prev_copy = *trim, prev2_copy;
@@ -251,18 +253,19 @@ mmm_ss_walk (const MmmSolver *solver, const MmmSimulation *sim, const MmmSteadyS
           if (!sp.si_available)
             {
               found = false;
-              why_stuck = "the solver failed next to the line (rollover or no convergence)";
+              why_stuck
+                  = MMM_N_ ("the solver failed next to the line (rollover or no convergence)");
             }
           else if ((sp.dn_dbeta_nm_per_deg >= 0 ? 1.0 : -1.0) != ref_sign)
             {
               found = false;
-              why_stuck = "fold: the N = 0 root nearest the prediction has ∂N/∂β of the other "
-                          "sign (another branch)";
+              why_stuck = MMM_N_ ("fold: the N = 0 root nearest the prediction has ∂N/∂β of "
+                                  "the other sign (another branch)");
             }
         }
       else
-        why_stuck = "fold or end of grip: no N = 0 root connected to the line near the "
-                    "predicted β";
+        why_stuck = MMM_N_ ("fold or end of grip: no N = 0 root connected to the line near "
+                            "the predicted β");
       if (!found)
         {
           if (halvings++ < MMM_SS_HALVINGS)
@@ -284,13 +287,13 @@ mmm_ss_walk (const MmmSolver *solver, const MmmSimulation *sim, const MmmSteadyS
           if (!options->progress (progress_base + progress_span * f, options->progress_data))
             {
               *cancelled = true;
-              return "cancelled";
+              return MMM_N_ ("cancelled");
             }
         }
       if (delta == limit_deg)
         {
           *at_limit = true;
-          return "reached the grid's steer limit";
+          return MMM_N_ ("reached the grid's steer limit");
         }
     }
 }

@@ -1,13 +1,17 @@
 # The bridge between the core's results and the plot library, and the one
 # "run a setup" pipeline that mmm-cli (run, compare, report) and the GUI share.
-# Plain C11: no GLib, no GTK.
+# Plain C11: no GLib, no GTK. The report's pages are here too, so the GUI
+# writes the same PDF as `mmm-cli report`.
 mmm_adapt_sources = files(
   'mmm-adapt-plot.c',
   'mmm-kpi-list.c',
+  'mmm-report-pages.c',
   'mmm-run.c',
 )
 
 mmm_adapt_lib = static_library('mmm-adapt', mmm_adapt_sources,
+  # '..': mmm-config.h (the version in the report's footer), configured in src/.
+  include_directories: include_directories('..'),
   dependencies: [mmm_core_dep, mmm_plot_dep, m_dep],
 )
 

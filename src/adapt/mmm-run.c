@@ -114,7 +114,17 @@ mmm_run_setup (const MmmSetup *setup, const MmmRunRequest *request, MmmRunResult
     return mmm_run_fail (result, mmm_error_set (error, MMM_ERROR_CANCELLED, NULL, 0, 0, NULL,
                                                 "the run was cancelled"));
   MmmKpiInputs inputs = { .grid = result->grid, .line = result->line, .solver = &result->solver };
-  status = mmm_kpi_compute (&inputs, &result->kpis, error);
+  /* A sidecar: the per-side computation of `mmm-cli run` (understeer gradient fitted per
+   * side), so run, compare, report and the GUI print one number. */
+  result->is_sidecar = result->setup.vehicle_type == MMM_VEHICLE_SIDECAR;
+  if (result->is_sidecar)
+    {
+      status = mmm_sidecar_kpi_compute (&inputs, &result->sidecar, error);
+      if (status == MMM_OK)
+        result->kpis = result->sidecar.left;
+    }
+  else
+    status = mmm_kpi_compute (&inputs, &result->kpis, error);
   if (status != MMM_OK)
     return mmm_run_fail (result, status);
   if (request->progress)

@@ -11,18 +11,29 @@
 /* Each run's KPI list, flattened once; rows follow the first run's keys. */
 typedef struct
 {
-  MmmKpiItem items[MMM_KPI_LIST_MAX];
+  MmmKpiItem items[MMM_KPI_LIST_SIDECAR_MAX];
   int n;
 } MmmCliCompareList;
 
+/* Each run's list, and in lists[n_runs] the rows: every key of any run once, in the order the
+ * runs list them (a car against a sidecar shows both key sets). */
 static MmmCliCompareList *
 mmm_cli_compare_lists (const MmmCliCompareRun *runs, int n_runs)
 {
-  MmmCliCompareList *lists = calloc ((size_t)n_runs, sizeof *lists);
+  MmmCliCompareList *lists = calloc ((size_t)n_runs + 1, sizeof *lists);
   if (lists == NULL)
     return NULL;
+  MmmCliCompareList *rows = &lists[n_runs];
   for (int r = 0; r < n_runs; r++)
-    lists[r].n = mmm_kpi_list (runs[r].kpis, lists[r].items, MMM_KPI_LIST_MAX);
+    {
+      lists[r].n = runs[r].sidecar != NULL
+                       ? mmm_kpi_list_sidecar (runs[r].sidecar, lists[r].items,
+                                               MMM_KPI_LIST_SIDECAR_MAX)
+                       : mmm_kpi_list (runs[r].kpis, lists[r].items, MMM_KPI_LIST_MAX);
+      for (int i = 0; i < lists[r].n && rows->n < MMM_KPI_LIST_SIDECAR_MAX; i++)
+        if (mmm_kpi_list_find (rows->items, rows->n, lists[r].items[i].key) < 0)
+          rows->items[rows->n++] = lists[r].items[i];
+    }
   return lists;
 }
 
@@ -72,9 +83,10 @@ mmm_cli_compare_write_csv (FILE *out, const MmmCliCompareRun *runs, int n_runs)
     }
   fputs (",note\n", out);
 
-  for (int i = 0; i < lists[0].n; i++)
+  const MmmCliCompareList *rows = &lists[n_runs];
+  for (int i = 0; i < rows->n; i++)
     {
-      const MmmKpiItem *row = &lists[0].items[i];
+      const MmmKpiItem *row = &rows->items[i];
       fprintf (out, "%s,%d,", row->key, row->zone);
       mmm_cli_csv_write_cell (out, row->label);
       fputc (',', out);
@@ -99,9 +111,20 @@ mmm_cli_compare_write_csv (FILE *out, const MmmCliCompareRun *runs, int n_runs)
                 fprintf (out, "%.10g", d);
             }
         }
-      if (row->at_grid_edge && used < sizeof note)
-        snprintf (note + used, sizeof note - used, "%son the grid's edge in %s", used ? "; " : "",
-                  runs[0].name);
+      /* Every run whose point of this KPI lies on its grid's edge, by name. */
+      bool any_edge = false;
+      for (int r = 0; r < n_runs && used < sizeof note; r++)
+        {
+          const MmmKpiItem *v = mmm_cli_compare_item (lists, r, row->key);
+          if (v == NULL || !v->at_grid_edge)
+            continue;
+          used += (size_t)snprintf (note + used, sizeof note - used, "%s%s%s",
+                                    any_edge ? ", " : used ? "; at_grid_edge: " : "at_grid_edge: ",
+                                    runs[r].name, "");
+          any_edge = true;
+        }
+      if (any_edge && used < sizeof note)
+        snprintf (note + used, sizeof note - used, " (the true extreme may lie outside the grid)");
       fputc (',', out);
       mmm_cli_csv_write_cell (out, note);
       fputc ('\n', out);
@@ -110,20 +133,36 @@ mmm_cli_compare_write_csv (FILE *out, const MmmCliCompareRun *runs, int n_runs)
   return ferror (out) ? -1 : 0;
 }
 
-/* A number in a fixed-width column: enough digits for the size of the KPI. */
+/* A number in a fixed-width column, 5 significant figures at most (fixed point, so a column
+ * reads alike; below 1e-3 in e-notation), a residual below 5e-4 as 0.000 and never a
+ * negative zero; edge: '*' after it
+ * (its point lies on the grid's edge), else a blank, so the columns stay aligned. */
 static void
-mmm_cli_compare_cell (FILE *out, bool available, double value, bool is_delta)
+mmm_cli_compare_cell (FILE *out, bool available, double value, bool is_delta, bool edge,
+                      bool residual)
 {
+  char text[40];
+  double a = fabs (value);
+  if (residual && a < 5e-4)
+    value = 0, a = 0; /* a solver residual: round-off, not a number to read */
   if (!available)
-    fprintf (out, " %11s", "n/a");
+    snprintf (text, sizeof text, "n/a");
   else if (is_delta && value == 0)
-    fprintf (out, " %11s", "0");
-  else if (fabs (value) >= 1e6 || (value != 0 && fabs (value) < 1e-3))
-    fprintf (out, is_delta ? " %+11.3e" : " %11.3e", value);
-  else if (fabs (value) >= 1000)
-    fprintf (out, is_delta ? " %+11.1f" : " %11.1f", value);
+    snprintf (text, sizeof text, "0");
+  else if (residual && value == 0)
+    snprintf (text, sizeof text, "0.000");
+  else if (a >= 1e6 || (a != 0 && a < 1e-3))
+    snprintf (text, sizeof text, is_delta ? "%+.3e" : "%.3e", value);
   else
-    fprintf (out, is_delta ? " %+11.4f" : " %11.4f", value);
+    {
+      /* decimals for 5 significant figures, 1 to 4 of them: 3045.2, 57.446, 0.1176 */
+      int decimals = a >= 1000 ? 1 : a >= 100 ? 2 : a >= 10 ? 3 : 4;
+      snprintf (text, sizeof text, is_delta ? "%+.*f" : "%.*f", decimals, value + 0.0);
+      /* "-0.000": the sign of a number that rounds to zero says nothing. */
+      if ((text[0] == '-' || text[0] == '+') && strspn (text + 1, "0.") == strlen (text + 1))
+        memmove (text, text + 1, strlen (text));
+    }
+  fprintf (out, " %11s%c", text, edge ? '*' : ' ');
 }
 
 void
@@ -141,49 +180,70 @@ mmm_cli_compare_print_table (FILE *out, const MmmCliCompareRun *runs, int n_runs
         fprintf (out, "  [%d] %s (against [%d])\n", r + 1, runs[r].name, runs[r].baseline + 1);
     }
 
-  fprintf (out, "\n  %-36s %-8s", "KPI", "unit");
+  fprintf (out, "\n  %-42s %-8s", "KPI", "unit");
   for (int r = 0; r < n_runs; r++)
     {
       char head[32];
       snprintf (head, sizeof head, "[%d]", r + 1);
-      fprintf (out, " %11s", head);
+      fprintf (out, " %11s ", head);
       if (runs[r].baseline != r)
         {
           snprintf (head, sizeof head, "[%d]-[%d]", r + 1, runs[r].baseline + 1);
-          fprintf (out, " %11s", head);
+          fprintf (out, " %11s ", head);
         }
     }
   fputc ('\n', out);
 
-  int zone = 0;
-  for (int i = 0; i < lists[0].n; i++)
+  const MmmCliCompareList *rows = &lists[n_runs];
+  int zone = -1;
+  char side[8] = "";
+  bool any_edge = false;
+  for (int i = 0; i < rows->n; i++)
     {
-      const MmmKpiItem *row = &lists[0].items[i];
-      if (row->zone != zone)
+      const MmmKpiItem *row = &rows->items[i];
+      /* A sidecar's rows: left.*, then right.*, then its extras (zone 0). */
+      char row_side[8] = "";
+      if (strncmp (row->key, "left.", 5) == 0)
+        snprintf (row_side, sizeof row_side, "left");
+      else if (strncmp (row->key, "right.", 6) == 0)
+        snprintf (row_side, sizeof row_side, "right");
+      if (row->zone != zone || strcmp (row_side, side) != 0)
         {
           zone = row->zone;
-          fprintf (out, "\n%d. %s\n", zone, mmm_kpi_list_zone_title (zone));
+          memcpy (side, row_side, sizeof side);
+          if (zone == 0)
+            fprintf (out, "\n%s\n", mmm_kpi_list_zone_title (zone));
+          else if (side[0] != '\0')
+            fprintf (out, "\n%d. %s (%s turns)\n", zone, mmm_kpi_list_zone_title (zone), side);
+          else
+            fprintf (out, "\n%d. %s\n", zone, mmm_kpi_list_zone_title (zone));
         }
       /* The unit column is counted in characters, not bytes ("N·m" has a two-byte dot). */
       int unit_bytes = (int)strlen (row->unit), unit_chars = 0;
       for (const unsigned char *p = (const unsigned char *)row->unit; *p; p++)
         unit_chars += (*p & 0xc0) != 0x80;
-      fprintf (out, "  %-36s %-*s", row->label, 8 + unit_bytes - unit_chars, row->unit);
+      fprintf (out, "  %-42s %-*s", row->label, 8 + unit_bytes - unit_chars, row->unit);
       for (int r = 0; r < n_runs; r++)
         {
           const MmmKpiItem *v = mmm_cli_compare_item (lists, r, row->key);
           const MmmKpiItem *b = mmm_cli_compare_item (lists, runs[r].baseline, row->key);
+          bool edge = v != NULL && v->value.available && v->at_grid_edge;
+          any_edge |= edge;
+          bool residual = strstr (row->key, "residual") != NULL;
           mmm_cli_compare_cell (out, v != NULL && v->value.available, v ? v->value.value : 0,
-                                false);
+                                false, edge, residual);
           if (runs[r].baseline != r)
             {
               double d = 0;
               /* Not in the call's arguments: their order of evaluation is unspecified. */
               bool have = mmm_cli_compare_delta (v, b, &d);
-              mmm_cli_compare_cell (out, have, d, true);
+              mmm_cli_compare_cell (out, have, d, true, false, residual);
             }
         }
       fputc ('\n', out);
     }
+  if (any_edge)
+    fprintf (out, "\n  * the KPI's point lies on the run's grid edge (at_grid_edge): the true "
+                  "extreme may lie\n    outside the grid; widen the range or use --auto-range\n");
   free (lists);
 }

@@ -24,9 +24,11 @@ static const char mmm_cli_compare_help[]
       "                       [--speed-kph V,V,...] [--plots FORMATS] [--size WxH] [--quiet]\n\n"
       "Solves every setup (at every speed given, else at its own) and writes into DIR:\n"
       "  mmd, stability_index, delta_ay, beta_ay   the runs overlaid (PNG unless --plots)\n"
-      "  compare.csv   one row per scalar KPI: key, zone, kpi, unit, each run's value and,\n"
-      "                for a variant, its delta to the baseline (variant - baseline); an\n"
-      "                unavailable value is empty and the note column says why\n"
+      "  compare.csv   one row per scalar KPI: key (kpi.json's path, dotted; a sidecar's\n"
+      "                left.* and right.*), zone, kpi, unit, each run's value and, for a\n"
+      "                variant, its delta to the baseline (variant - baseline); an\n"
+      "                unavailable value is empty and the note column says why, and names\n"
+      "                every run whose KPI point lies on its grid's edge (at_grid_edge)\n"
       "and prints the same comparison as a table. The baseline is the first setup at the\n"
       "same speed; with a single setup at several speeds, its first speed.\n\n"
       "  --speed-kph V,...  speeds in km/h (at most 8)\n"
@@ -190,6 +192,7 @@ typedef struct
 {
   MmmPlotRun plot_runs[MMM_CLI_COMPARE_MAX_RUNS];
   MmmKpis kpis[MMM_CLI_COMPARE_MAX_RUNS];
+  MmmSidecarKpis sidecar[MMM_CLI_COMPARE_MAX_RUNS];
   char names[MMM_CLI_COMPARE_MAX_RUNS][352];
   MmmCliCompareRun runs[MMM_CLI_COMPARE_MAX_RUNS];
   int n_runs;
@@ -233,12 +236,16 @@ mmm_cli_compare_solve (const MmmCliCompareArgs *a, MmmCliCompareState *st, int s
   status = mmm_plot_run_from_results (result.grid, result.line, &result.kpis, st->names[r],
                                       result.setup.name, &st->plot_runs[r], &error);
   st->kpis[r] = result.kpis;
+  bool is_sidecar = result.is_sidecar;
+  if (is_sidecar)
+    st->sidecar[r] = result.sidecar;
   mmm_run_result_clear (&result);
   if (status != MMM_OK)
     return mmm_cli_compare_fail (&error);
   /* Baseline: the first setup at this speed; one setup at several speeds: its first speed. */
   int baseline = a->n_setups > 1 ? r - s : 0;
-  st->runs[r] = (MmmCliCompareRun){ st->names[r], &st->kpis[r], baseline };
+  st->runs[r] = (MmmCliCompareRun){ st->names[r], &st->kpis[r],
+                                     is_sidecar ? &st->sidecar[r] : NULL, baseline };
   st->n_runs++;
   return 0;
 }

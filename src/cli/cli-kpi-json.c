@@ -139,7 +139,7 @@ mmm_cli_json_close (FILE *out, int indent)
 /* The seven zones of one turn direction, as members of the object being
  * written at indent base. */
 static void
-mmm_cli_json_zones (FILE *out, int base, const MmmKpis *k, bool *first)
+mmm_cli_json_zones (FILE *out, int base, const MmmGrid *grid, const MmmKpis *k, bool *first)
 {
   bool f, g;
   mmm_cli_json_open (out, base, "corner_entry", first);
@@ -152,6 +152,10 @@ mmm_cli_json_zones (FILE *out, int base, const MmmKpis *k, bool *first)
   f = true;
   mmm_cli_json_location (out, base + 2, &k->limit, "grip_mps2", "grip_g", "balance_nm",
                          "balance_cn", &f);
+  /* What the number means: a tyre limit, or rollover / wheel lift / the grid's edge. */
+  const char *limited_by = mmm_cli_run_limited_by (grid, k);
+  mmm_cli_json_key (out, base + 2, "limited_by", &f);
+  mmm_cli_json_string (out, limited_by != NULL ? limited_by : "unknown");
   mmm_cli_json_derivatives (out, base + 2, &k->limit_derivatives, &f);
   mmm_cli_json_close (out, base);
   mmm_cli_json_car_state (out, base, "limit_car_state", &k->limit_state, first);
@@ -214,7 +218,7 @@ mmm_cli_json_zones (FILE *out, int base, const MmmKpis *k, bool *first)
 /* A sidecar: both turn directions with the same zones, their grip ratio,
  * the straight-line trim and pull, and the tip limits (MODEL.md §10). */
 static void
-mmm_cli_json_sidecar (FILE *out, const MmmSidecarKpis *sk, bool *first)
+mmm_cli_json_sidecar (FILE *out, const MmmGrid *grid, const MmmSidecarKpis *sk, bool *first)
 {
   const MmmKpis *sides[2] = { &sk->left, &sk->right };
   const char *names[2] = { "left", "right" };
@@ -232,7 +236,7 @@ mmm_cli_json_sidecar (FILE *out, const MmmSidecarKpis *sk, bool *first)
                                                               : MMM_KPI_SIDE_LEFT,
                                                             lim->n_nm.value, lim->cn.value)
                                     : "unknown");
-      mmm_cli_json_zones (out, 4, sides[i], &f);
+      mmm_cli_json_zones (out, 4, grid, sides[i], &f);
       mmm_cli_json_close (out, 2);
     }
   mmm_cli_json_open (out, 2, "left_right_grip_ratio", first);
@@ -308,13 +312,14 @@ mmm_cli_run_write_kpi_json (FILE *out, const MmmCliRunResult *r)
 
   mmm_cli_json_open (out, 2, "grid", &first);
   f = true;
-  int valid = 0, unconverged = 0, rollover = 0;
+  int valid = 0, unconverged = 0, rollover = 0, extrapolated = 0;
   for (long i = 0; i < (long)grid->n_delta * grid->n_beta; i++)
     {
       const MmmPoint *p = &grid->points[i];
       valid += mmm_point_is_valid (p);
       unconverged += !p->converged;
       rollover += (p->flags & MMM_POINT_ROLLOVER) != 0;
+      extrapolated += mmm_point_is_valid (p) && (p->flags & MMM_POINT_TYRE_OUT_OF_RANGE) != 0;
     }
   mmm_cli_json_key (out, 4, "delta_min_deg", &f);
   mmm_cli_json_number (out, grid->delta_deg[0]);
@@ -336,6 +341,8 @@ mmm_cli_run_write_kpi_json (FILE *out, const MmmCliRunResult *r)
   fprintf (out, "%d", unconverged);
   mmm_cli_json_key (out, 4, "rollover_points", &f);
   fprintf (out, "%d", rollover);
+  mmm_cli_json_key (out, 4, "extrapolated_valid_points", &f);
+  fprintf (out, "%d", extrapolated);
   mmm_cli_json_key (out, 4, "tolerance_mps2", &f);
   mmm_cli_json_number (out, grid->tolerance_mps2);
   mmm_cli_json_key (out, 4, "iterations", &f);
@@ -343,9 +350,9 @@ mmm_cli_run_write_kpi_json (FILE *out, const MmmCliRunResult *r)
   mmm_cli_json_close (out, 2);
 
   if (r->sidecar == NULL)
-    mmm_cli_json_zones (out, 2, k, &first);
+    mmm_cli_json_zones (out, 2, grid, k, &first);
   else
-    mmm_cli_json_sidecar (out, r->sidecar, &first);
+    mmm_cli_json_sidecar (out, grid, r->sidecar, &first);
 
   if (r->line != NULL)
     {

@@ -1,14 +1,14 @@
 /* mmm-cli report SETUP.yaml --out report.pdf: a printable A4 report of one run (the pages
- * are in cli-report-pages.c). */
+ * are in src/adapt/mmm-report-pages.c, shared with the GUI). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
 
-#include "cli-report-pages.h"
 #include "mmm-adapt-plot.h"
 #include "mmm-cli.h"
+#include "mmm-report-pages.h"
 #include "mmm-run.h"
 
 static const char mmm_cli_report_help[]
@@ -136,12 +136,12 @@ mmm_cli_report_main (int argc, char **argv)
       struct tm tm;
       strftime (date, sizeof date, "%Y-%m-%d %H:%M", localtime_r (&now, &tm));
       MmmPlotDiagram diagram = { &run, 1, NULL, NULL };
-      MmmCliReport report = { result, &diagram, date };
+      MmmReport report = { result, &diagram, date };
       char title[512];
       snprintf (title, sizeof title, "mmm report: %s", result->setup.name);
-      if (mmm_plot_export_pdf_pages (out_path, title, MMM_CLI_REPORT_WIDTH_PT,
-                                     MMM_CLI_REPORT_HEIGHT_PT, MMM_CLI_REPORT_PAGES,
-                                     mmm_cli_report_draw_page_cb, &report, &error)
+      if (mmm_plot_export_pdf_pages (out_path, title, MMM_REPORT_WIDTH_PT,
+                                     MMM_REPORT_HEIGHT_PT, MMM_REPORT_PAGES,
+                                     mmm_report_draw_page_cb, &report, &error)
           != MMM_OK)
         exit_status = mmm_cli_report_fail (&error);
       else

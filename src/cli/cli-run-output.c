@@ -1,5 +1,6 @@
 /* The KPI table and the CSV files of `mmm-cli run`. */
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "cli-run-output.h"
@@ -53,11 +54,30 @@ mmm_cli_run_write_steady_state_csv (FILE *out, const MmmSteadyStateLine *line)
   return ferror (out) ? -1 : 0;
 }
 
+/* A KPI value in 14 columns: 5 significant figures (3045.2, 57.446, 0.1176; e-notation below
+ * 1e-3), a residual below 5e-4 as 0.000, never a negative zero. */
+void
+mmm_cli_run_format_value (char *buf, size_t size, double v, bool residual)
+{
+  double a = fabs (v);
+  if (residual && a < 5e-4)
+    snprintf (buf, size, "0.000");
+  else if (a != 0 && (a < 1e-3 || a >= 1e6))
+    snprintf (buf, size, "%.4e", v);
+  else
+    snprintf (buf, size, "%.*f", a >= 1000 ? 1 : a >= 100 ? 2 : a >= 10 ? 3 : 4, v);
+  if (buf[0] == '-' && strspn (buf + 1, "0.") == strlen (buf + 1))
+    memmove (buf, buf + 1, strlen (buf));
+}
+
 static void
 mmm_cli_table_row (FILE *out, const char *label, const MmmKpiValue *v, const char *unit)
 {
+  char value[40];
   if (v->available)
-    fprintf (out, "  %-36s %14.4f  %s\n", label, v->value, unit);
+    mmm_cli_run_format_value (value, sizeof value, v->value, strstr (label, "residual") != NULL);
+  if (v->available)
+    fprintf (out, "  %-36s %14s  %s\n", label, value, unit);
   else
     fprintf (out, "  %-36s %14s  (%s)\n", label, "n/a", v->reason);
 }
@@ -78,7 +98,7 @@ static void
 mmm_cli_table_location (FILE *out, const MmmKpiLocation *l, const char *ay_label,
                         const char *n_label)
 {
-  mmm_cli_table_row (out, "steer delta", &l->delta_deg, "deg");
+  mmm_cli_table_row (out, "handwheel delta", &l->delta_deg, "deg");
   mmm_cli_table_row (out, "body slip beta", &l->beta_deg, "deg");
   mmm_cli_table_row (out, ay_label, &l->ay_g, "g");
   mmm_cli_table_row (out, n_label, &l->n_nm, "N·m");
@@ -95,13 +115,81 @@ mmm_cli_table_car_state (FILE *out, const MmmKpiCarState *s)
       fprintf (out, "  n/a (%s)\n", s->reason);
       return;
     }
-  fprintf (out, "  %-6s %10s %10s %10s %10s\n", "wheel", "Fy N", "SA deg", "Fz N", "IA deg");
+  fprintf (out, "  %-6s %10s %10s %10s %10s   (SA vehicle sense: +SA gives +Fy; IA < 0 top in)\n",
+           "wheel", "Fy N", "SA deg", "Fz N", "IA deg");
   for (int i = 0; i < s->n_wheels; i++)
     {
       const MmmKpiWheel *w = &s->wheels[i];
       fprintf (out, "  %-6s %10.1f %10.3f %10.1f %10.3f%s\n", s->wheel_names[i], w->fy_n.value,
                w->sa_deg.value, w->fz_n.value, w->ia_deg.value, w->lifted ? "  lifted" : "");
     }
+}
+
+const char *
+mmm_cli_run_limited_by (const MmmGrid *grid, const MmmKpis *kpis)
+{
+  const MmmKpiLocation *lim = &kpis->limit;
+  if (!lim->delta_deg.available || !lim->beta_deg.available)
+    return NULL;
+  if (kpis->limit_state.available)
+    for (int w = 0; w < kpis->limit_state.n_wheels; w++)
+      if (kpis->limit_state.wheels[w].lifted)
+        return "wheel lift";
+  for (int j = 0; j < grid->n_delta; j++)
+    for (int k = 0; k < grid->n_beta; k++)
+      {
+        const MmmPoint *p = mmm_grid_point (grid, j, k);
+        if (fabs (p->delta_deg - lim->delta_deg.value) > 1e-9
+            || fabs (p->beta_deg - lim->beta_deg.value) > 1e-9)
+          continue;
+        if (p->flags & MMM_POINT_WHEEL_LIFTED)
+          return "wheel lift";
+        static const int dj[] = { -1, 1, 0, 0 }, dk[] = { 0, 0, -1, 1 };
+        for (int d = 0; d < 4; d++)
+          {
+            int jj = j + dj[d], kk = k + dk[d];
+            if (jj < 0 || kk < 0 || jj >= grid->n_delta || kk >= grid->n_beta)
+              continue;
+            if (mmm_grid_point (grid, jj, kk)->flags & (MMM_POINT_ROLLOVER | MMM_POINT_WHEEL_LIFTED))
+              return "rollover";
+          }
+      }
+  return lim->at_grid_edge ? "grid edge" : "tyre saturation";
+}
+
+void
+mmm_cli_run_print_summary (FILE *out, FILE *warn, const MmmCliRunResult *r)
+{
+  const MmmGrid *g = r->grid;
+  long n = (long)g->n_delta * g->n_beta, valid = 0, extrapolated = 0, rollover = 0, lifted = 0,
+       unconverged = 0;
+  for (long i = 0; i < n; i++)
+    {
+      const MmmPoint *p = &g->points[i];
+      bool ok = mmm_point_is_valid (p);
+      valid += ok;
+      extrapolated += ok && (p->flags & MMM_POINT_TYRE_OUT_OF_RANGE) != 0;
+      rollover += (p->flags & MMM_POINT_ROLLOVER) != 0;
+      lifted += (p->flags & MMM_POINT_WHEEL_LIFTED) != 0;
+      unconverged += !p->converged;
+    }
+  if (out != NULL)
+    {
+      fprintf (out, "%s%s at %.1f km/h: %d x %d points, %ld valid", r->setup->name,
+               r->sidecar != NULL ? " (sidecar)" : "", g->speed_mps * 3.6, g->n_delta,
+               g->n_beta, valid);
+      if (extrapolated > 0)
+        fprintf (out, " (%ld with a tyre input outside its .tir range: extrapolated)",
+                 extrapolated);
+      fprintf (out, ", %ld rolled over, %ld iterations\n", rollover, g->total_iterations);
+    }
+  if (warn != NULL && 2 * valid < n)
+    fprintf (warn,
+             "mmm-cli run: warning: only %ld of %ld grid points are valid (%ld rolled over, "
+             "%ld with a lifted wheel, %ld not converged): the grid reaches far beyond the "
+             "limit; try --auto-range, a smaller --delta range or a steering ratio "
+             "(steering left_c1/right_c1, e.g. 0.2 for 1:5)\n",
+             valid, n, rollover, lifted, unconverged);
 }
 
 void
@@ -114,11 +202,7 @@ mmm_cli_run_print_table (FILE *out, const MmmCliRunResult *r)
     }
   const MmmKpis *k = r->kpis;
   const MmmGrid *g = r->grid;
-  int valid = 0;
-  for (long i = 0; i < (long)g->n_delta * g->n_beta; i++)
-    valid += mmm_point_is_valid (&g->points[i]);
-  fprintf (out, "%s at %.1f km/h: %d x %d points, %d valid, %ld iterations\n", r->setup->name,
-           g->speed_mps * 3.6, g->n_delta, g->n_beta, valid, g->total_iterations);
+  mmm_cli_run_print_summary (out, NULL, r);
 
   fprintf (out, "\n1. Corner entry (delta = beta = 0%s)\n",
            k->entry_from_grid ? ", grid differences" : ", fresh solves");
@@ -126,6 +210,9 @@ mmm_cli_run_print_table (FILE *out, const MmmCliRunResult *r)
 
   fprintf (out, "\n2. Limit behaviour\n");
   mmm_cli_table_location (out, &k->limit, "grip", "balance (< 0 understeer)");
+  const char *limited_by = mmm_cli_run_limited_by (g, k);
+  if (limited_by != NULL)
+    fprintf (out, "  %-36s %14s\n", "limited by", limited_by);
   mmm_cli_table_derivatives (out, &k->limit_derivatives);
 
   fprintf (out, "\n3. Limit car state\n");
@@ -162,6 +249,6 @@ mmm_cli_run_print_table (FILE *out, const MmmCliRunResult *r)
   mmm_cli_table_row (out, "roll stiffness rear", &k->roll_stiffness_rear_nm_per_deg, "N·m/deg");
   mmm_cli_table_row (out, "understeer gradient (road wheel)",
                      &k->understeer_gradient_road_deg_per_g, "deg/g");
-  mmm_cli_table_row (out, "understeer gradient (steer input)",
+  mmm_cli_table_row (out, "understeer gradient (handwheel)",
                      &k->understeer_gradient_steer_deg_per_g, "deg/g");
 }

@@ -7,10 +7,13 @@
 #include "cli-run-output.h"
 
 static void
-mmm_cli_sc_cell (FILE *out, const MmmKpiValue *v)
+mmm_cli_sc_cell (FILE *out, const MmmKpiValue *v, bool residual)
 {
+  char value[40];
   if (v->available)
-    fprintf (out, " %14.4f", v->value);
+    mmm_cli_run_format_value (value, sizeof value, v->value, residual);
+  if (v->available)
+    fprintf (out, " %14s", value);
   else
     fprintf (out, " %14s", "n/a");
 }
@@ -21,8 +24,9 @@ mmm_cli_sc_row (FILE *out, const char *label, const MmmKpiValue *l, const MmmKpi
                 const char *unit)
 {
   fprintf (out, "  %-36s", label);
-  mmm_cli_sc_cell (out, l);
-  mmm_cli_sc_cell (out, r);
+  bool residual = strstr (label, "residual") != NULL;
+  mmm_cli_sc_cell (out, l, residual);
+  mmm_cli_sc_cell (out, r, residual);
   fprintf (out, "  %s", unit);
   if (!l->available && !r->available && l->reason != NULL && r->reason != NULL
       && strcmp (l->reason, r->reason) == 0)
@@ -40,8 +44,11 @@ mmm_cli_sc_row (FILE *out, const char *label, const MmmKpiValue *l, const MmmKpi
 static void
 mmm_cli_sc_single (FILE *out, const char *label, const MmmKpiValue *v, const char *unit)
 {
+  char value[40];
   if (v->available)
-    fprintf (out, "  %-36s %14.4f  %s\n", label, v->value, unit);
+    mmm_cli_run_format_value (value, sizeof value, v->value, false);
+  if (v->available)
+    fprintf (out, "  %-36s %14s  %s\n", label, value, unit);
   else
     fprintf (out, "  %-36s %14s  (%s)\n", label, "n/a", v->reason);
 }
@@ -114,16 +121,7 @@ mmm_cli_run_print_sidecar_table (FILE *out, const MmmCliRunResult *r)
   const MmmSidecarKpis *sk = r->sidecar;
   const MmmKpis *L = &sk->left, *R = &sk->right;
   const MmmGrid *g = r->grid;
-  int valid = 0, tipped = 0;
-  for (long i = 0; i < (long)g->n_delta * g->n_beta; i++)
-    {
-      valid += mmm_point_is_valid (&g->points[i]);
-      tipped += (g->points[i].flags & MMM_POINT_ROLLOVER) != 0;
-    }
-  fprintf (out, "%s (sidecar) at %.1f km/h: %d x %d points, %d valid, %d tipped over, %ld "
-                "iterations\n",
-           r->setup->name, g->speed_mps * 3.6, g->n_delta, g->n_beta, valid, tipped,
-           g->total_iterations);
+  mmm_cli_run_print_summary (out, NULL, r);
 
   const MmmSidecarTrim *t = &sk->trim;
   fprintf (out, "\nStraight-line trim (Ay = 0, N = 0)\n");
@@ -154,6 +152,8 @@ mmm_cli_run_print_sidecar_table (FILE *out, const MmmCliRunResult *r)
 
   fprintf (out, "\n2. Limit behaviour %22s %14s %14s\n", "", "left turns", "right turns");
   mmm_cli_sc_location (out, &L->limit, &R->limit, "grip", "balance N");
+  const char *by_l = mmm_cli_run_limited_by (g, L), *by_r = mmm_cli_run_limited_by (g, R);
+  fprintf (out, "  %-36s %14s %14s\n", "  limited by", by_l ? by_l : "n/a", by_r ? by_r : "n/a");
   fprintf (out, "  %-36s %14s %14s\n", "  balance", mmm_cli_sc_balance (MMM_KPI_SIDE_LEFT, &L->limit),
            mmm_cli_sc_balance (MMM_KPI_SIDE_RIGHT, &R->limit));
   mmm_cli_sc_derivatives (out, &L->limit_derivatives, &R->limit_derivatives);

@@ -46,6 +46,13 @@ mmm_cli_run_usage (FILE *out)
                 "                  [--auto-range]\n\n"
                 "Solves the Milliken Moment Diagram of a setup at one speed, prints its KPIs\n"
                 "and writes DIR/grid.csv, DIR/steady_state.csv and DIR/kpi.json (DIR: out).\n\n"
+                "  --speed-kph V    speed in km/h (default: the setup's)\n"
+                "  --delta MIN:STEP:MAX  the steer input grid in degrees (handwheel for a\n"
+                "                   car, handlebar for a sidecar), MIN <= MAX, STEP > 0\n"
+                "  --beta MIN:STEP:MAX   the body slip grid in degrees\n"
+                "  --out DIR        where the files go (default: out)\n"
+                "  --quiet          no progress or notes on stderr (errors are still printed;\n"
+                "                   the KPI table still goes to stdout)\n"
                 "  --plots FORMATS  also write DIR/mmd, stability_index, delta_ay and beta_ay\n"
                 "                   in each format (png, svg, pdf; comma separated)\n"
                 "  --size WxH       plot size, px for PNG and SVG, pt for PDF (default 1280x800)\n"
@@ -69,7 +76,18 @@ mmm_cli_run_parse_range (const char *text, double *min, double *step, double *ma
     return false;
   s = end + 1;
   *max = strtod (s, &end);
-  return end != s && *end == '\0' && *step > 0 && *max >= *min;
+  return end != s && *end == '\0';
+}
+
+/* Why a parsed range is unusable, or NULL. */
+static const char *
+mmm_cli_run_range_problem (double min, double step, double max)
+{
+  if (!(step > 0))
+    return "STEP > 0";
+  if (!(max >= min))
+    return "MIN <= MAX (the grid runs upward from MIN to MAX)";
+  return NULL;
 }
 
 static int
@@ -138,18 +156,24 @@ mmm_cli_run_main (int argc, char **argv)
         }
       else if (strcmp (a, "--delta") == 0 && has_value)
         {
-          if (!mmm_cli_run_parse_range (argv[++i], &dmin, &dstep, &dmax))
+          const char *problem = NULL;
+          if (!mmm_cli_run_parse_range (argv[++i], &dmin, &dstep, &dmax)
+              || (problem = mmm_cli_run_range_problem (dmin, dstep, dmax)) != NULL)
             {
-              fprintf (stderr, "mmm-cli run: --delta needs MIN:STEP:MAX with STEP > 0\n");
+              fprintf (stderr, "mmm-cli run: --delta needs MIN:STEP:MAX%s%s, not '%s'\n",
+                       problem ? " with " : " (degrees)", problem ? problem : "", argv[i]);
               return 2;
             }
           have_delta = true;
         }
       else if (strcmp (a, "--beta") == 0 && has_value)
         {
-          if (!mmm_cli_run_parse_range (argv[++i], &bmin, &bstep, &bmax))
+          const char *problem = NULL;
+          if (!mmm_cli_run_parse_range (argv[++i], &bmin, &bstep, &bmax)
+              || (problem = mmm_cli_run_range_problem (bmin, bstep, bmax)) != NULL)
             {
-              fprintf (stderr, "mmm-cli run: --beta needs MIN:STEP:MAX with STEP > 0\n");
+              fprintf (stderr, "mmm-cli run: --beta needs MIN:STEP:MAX%s%s, not '%s'\n",
+                       problem ? " with " : " (degrees)", problem ? problem : "", argv[i]);
               return 2;
             }
           have_beta = true;
@@ -205,6 +229,12 @@ mmm_cli_run_main (int argc, char **argv)
     sim->delta_auto = false;
   if (have_beta)
     sim->beta_auto = false;
+  /* The overrides get the same checks as the file's values (grid size, speed). */
+  if (mmm_setup_validate (&setup, &error) != MMM_OK)
+    {
+      mmm_setup_clear (&setup);
+      return mmm_cli_run_fail (&error);
+    }
 
   int status = 1;
   MmmVehicleModel *model = malloc (sizeof *model);
@@ -260,24 +290,25 @@ mmm_cli_run_main (int argc, char **argv)
     fputc ('\n', stderr);
   MmmKpis kpis;
   MmmKpiInputs in = { grid, line, &solver };
-  if (mmm_kpi_compute (&in, &kpis, &error) != MMM_OK)
-    {
-      status = mmm_cli_run_fail (&error);
-      goto out;
-    }
-
-  /* A sidecar has two sides: its zones for each, trim and tip limits. */
+  /* A sidecar has two sides: its zones for each, trim and tip limits (as mmm_run_setup, so
+   * compare and report print the same numbers); its left side is the plots' markers. */
   MmmSidecarKpis sidecar_kpis;
-  if (model->type == MMM_VEHICLE_SIDECAR
-      && mmm_sidecar_kpi_compute (&in, &sidecar_kpis, &error) != MMM_OK)
+  MmmStatus kpi_status = model->type == MMM_VEHICLE_SIDECAR
+                             ? mmm_sidecar_kpi_compute (&in, &sidecar_kpis, &error)
+                             : mmm_kpi_compute (&in, &kpis, &error);
+  if (kpi_status != MMM_OK)
     {
       status = mmm_cli_run_fail (&error);
       goto out;
     }
+  if (model->type == MMM_VEHICLE_SIDECAR)
+    kpis = sidecar_kpis.left;
 
   MmmCliRunResult result = { &setup, grid, line, &kpis,
                              model->type == MMM_VEHICLE_SIDECAR ? &sidecar_kpis : NULL };
   mmm_cli_run_print_table (stdout, &result);
+  if (!quiet)
+    mmm_cli_run_print_summary (NULL, stderr, &result);
   if (mkdir (out_dir, 0777) != 0 && errno != EEXIST)
     {
       fprintf (stderr, "mmm-cli run: %s: %s\n", out_dir, strerror (errno));

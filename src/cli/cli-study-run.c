@@ -59,16 +59,11 @@ mmm_cli_study_run_one (MmmCliStudyPool *pool, int v)
       status = mmm_run_setup (&setup, NULL, &run, &error);
       mmm_setup_clear (&setup);
     }
-  MmmSidecarKpis sidecar;
-  bool is_sidecar = status == MMM_OK && run.setup.vehicle_type == MMM_VEHICLE_SIDECAR;
-  if (is_sidecar)
-    {
-      MmmKpiInputs inputs = { run.grid, run.line, &run.solver };
-      status = mmm_sidecar_kpi_compute (&inputs, &sidecar, &error);
-    }
+  /* mmm_run_setup computed a sidecar's both sides as `mmm-cli run` does. */
+  bool is_sidecar = status == MMM_OK && run.is_sidecar;
   if (status == MMM_OK)
     {
-      out->n_items = mmm_cli_study_kpi_items (&run, is_sidecar ? &sidecar : NULL, out->items,
+      out->n_items = mmm_cli_study_kpi_items (&run, is_sidecar ? &run.sidecar : NULL, out->items,
                                               MMM_CLI_STUDY_MAX_ITEMS);
       if (pool->keep_runs)
         status = mmm_plot_run_from_results (run.grid, run.line, &run.kpis, out->run_name,

@@ -17,7 +17,7 @@
 
 /* Scalar KPIs of one variant: a car's list, or a sidecar's with "left." and
  * "right." prefixes and its extras. */
-#define MMM_CLI_STUDY_MAX_ITEMS (2 * MMM_KPI_LIST_MAX + 8)
+#define MMM_CLI_STUDY_MAX_ITEMS MMM_KPI_LIST_SIDECAR_MAX
 
 typedef struct
 {

@@ -75,5 +75,22 @@ done
 "$cli" run "$setup" --threads 0 >/dev/null 2>&1
 [ $? = 2 ] || fail "--threads 0 is bad usage (exit 2)"
 
+# The summary counts the valid points that extrapolate a tyre; kpi.json says what bounds the
+# limit.
+grep -q "825 valid ([0-9]* with a tyre input outside its .tir range: extrapolated)" "$tmp/table.txt" \
+  || fail "the summary line does not count extrapolated points: $(head -1 "$tmp/table.txt")"
+grep -Eq '"limited_by": "(rollover|wheel lift|grid edge|tyre saturation)"' "$tmp/out/kpi.json" \
+  || fail "kpi.json has no limit.limited_by"
+# A reversed range names MIN <= MAX, not STEP.
+"$cli" run "$setup" --delta 10:1:-10 --out "$tmp/bad" >/dev/null 2>"$tmp/stderr"
+[ $? = 2 ] || fail "--delta 10:1:-10 is bad usage (exit 2)"
+grep -q "MIN <= MAX" "$tmp/stderr" || fail "--delta 10:1:-10: $(cat "$tmp/stderr")"
+# A command-line grid gets the file's grid-size guard (401 x 25 > 200000 is not,
+# 16001 x 25 is).
+"$cli" run "$setup" --delta -80:0.01:80 --out "$tmp/bad" --quiet >/dev/null 2>"$tmp/stderr"
+[ $? = 1 ] || fail "--delta -80:0.01:80 (400 025 points) must be refused"
+grep -q "more than 200000" "$tmp/stderr" || fail "--delta -80:0.01:80: $(cat "$tmp/stderr")"
+"$cli" run --help | grep -q -- "--quiet " || fail "--help explains --quiet"
+
 [ "$failures" = 0 ] && echo "golden: all checks passed"
 [ "$failures" = 0 ]

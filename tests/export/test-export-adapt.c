@@ -220,9 +220,9 @@ test_kpi_list (const MmmKpis *kpis)
       MMM_CHECK (mmm_kpi_list_find (items, n, items[i].key) == i); /* keys unique */
       MMM_CHECK (items[i].value.available || items[i].value.reason != NULL);
     }
-  int grip = mmm_kpi_list_find (items, n, "limit.ay_g");
+  int grip = mmm_kpi_list_find (items, n, "limit.grip_g");
   MMM_CHECK (grip >= 0 && items[grip].value.value == kpis->limit.ay_g.value);
-  MMM_CHECK (mmm_kpi_list_find (items, n, "limit_state.rr.fz_n") >= 0);
+  MMM_CHECK (mmm_kpi_list_find (items, n, "limit_car_state.rr.fz_n") >= 0);
   MMM_CHECK (mmm_kpi_list (kpis, items, 5) == 5);
   for (int z = 1; z <= MMM_KPI_LIST_ZONES; z++)
     MMM_CHECK (strlen (mmm_kpi_list_zone_title (z)) > 0);

@@ -109,12 +109,12 @@ test_kpi_names (void)
   char keys[2][64];
   const char *suggestion;
   MMM_CHECK (mmm_cli_study_kpi_resolve ("grip_g", false, keys, &suggestion) == 1);
-  MMM_CHECK (strcmp (keys[0], "limit.ay_g") == 0);
-  MMM_CHECK (mmm_cli_study_kpi_resolve ("limit.n_nm", false, keys, &suggestion) == 1);
+  MMM_CHECK (strcmp (keys[0], "limit.grip_g") == 0);
+  MMM_CHECK (mmm_cli_study_kpi_resolve ("limit.balance_nm", false, keys, &suggestion) == 1);
   MMM_CHECK (mmm_cli_study_kpi_resolve ("grip_g", true, keys, &suggestion) == 2);
-  MMM_CHECK (strcmp (keys[0], "left.limit.ay_g") == 0 && strcmp (keys[1], "right.limit.ay_g") == 0);
+  MMM_CHECK (strcmp (keys[0], "left.limit.grip_g") == 0 && strcmp (keys[1], "right.limit.grip_g") == 0);
   MMM_CHECK (mmm_cli_study_kpi_resolve ("right.balance_nm", true, keys, &suggestion) == 1);
-  MMM_CHECK (strcmp (keys[0], "right.limit.n_nm") == 0);
+  MMM_CHECK (strcmp (keys[0], "right.limit.balance_nm") == 0);
   MMM_CHECK (mmm_cli_study_kpi_resolve ("gripp_g", false, keys, &suggestion) == 0);
   MMM_CHECK (suggestion != NULL && strcmp (suggestion, "grip_g") == 0);
   for (const char *const *a = mmm_cli_study_kpi_aliases (); *a != NULL; a += 2)

@@ -1,4 +1,5 @@
-/* The pages of `mmm-cli report`: an A4 landscape PDF an engineer can print.
+/* The pages of the report (`mmm-cli report`, the GUI's Export Report): an A4 landscape PDF
+ * an engineer can print.
  *
  *   page 1       the setup: name, file, key parameters with units, notes
  *   page 2       the seven KPI zones as tables
@@ -13,19 +14,19 @@
 #include "mmm-plot.h"
 #include "mmm-run.h"
 
-#define MMM_CLI_REPORT_PAGES 6
+#define MMM_REPORT_PAGES 6
 
 /* A4 landscape in points. */
-#define MMM_CLI_REPORT_WIDTH_PT 841.89
-#define MMM_CLI_REPORT_HEIGHT_PT 595.28
+#define MMM_REPORT_WIDTH_PT 841.89
+#define MMM_REPORT_HEIGHT_PT 595.28
 
 typedef struct
 {
   const MmmRunResult *result;    /* the solved run, borrowed */
   const MmmPlotDiagram *diagram; /* its plots' input (one run), borrowed */
   const char *date;              /* shown in the footer ("2025-05-01 14:02"), borrowed */
-} MmmCliReport;
+} MmmReport;
 
-/* An MmmPlotPageFunc: draws page (0-based) of the report in user_data (an MmmCliReport). */
-bool mmm_cli_report_draw_page_cb (cairo_t *cr, double width_pt, double height_pt, int page,
+/* An MmmPlotPageFunc: draws page (0-based) of the report in user_data (an MmmReport). */
+bool mmm_report_draw_page_cb (cairo_t *cr, double width_pt, double height_pt, int page,
                                   void *user_data);
