@@ -5,4 +5,5 @@ if not mmm_gui_enabled
   subdir_done()
 endif
 
-i18n.gettext('mmm', preset: 'glib')
+# MMM_N_ marks the core's English reasons (core/mmm-i18n.h): no gettext there.
+i18n.gettext('mmm', preset: 'glib', args: ['--keyword=MMM_N_'])

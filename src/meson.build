@@ -23,7 +23,6 @@ mmm_cli_sources = files(
   'cli/cli-compare.c',
   'cli/cli-compare-table.c',
   'cli/cli-report.c',
-  'cli/cli-report-pages.c',
   'cli/cli-tyre-plot.c',
   'cli/cli-bench-plot.c',
   'cli/cli-study.c',

@@ -22,21 +22,32 @@ mmm_app_sources = files(
   'mmm-i18n.c',
   'mmm-kpi-panel.c',
   'mmm-kpi-rows.c',
+  'mmm-kpi-sidecar.c',
   'mmm-plot-area.c',
   'mmm-plot-panel.c',
+  'mmm-plot-strings.c',
   'mmm-result.c',
   'mmm-result-export.c',
   'mmm-run-job.c',
   'mmm-runner.c',
   'mmm-screenshot.c',
   'mmm-setup-io.c',
+  'mmm-sidecar-panel.c',
   'mmm-simulation-panel.c',
   'mmm-status-panel.c',
+  'mmm-study-job.c',
+  'mmm-study-names.c',
+  'mmm-study-param.c',
+  'mmm-study-plot.c',
+  'mmm-study-window.c',
+  'mmm-study-window-open.c',
+  'mmm-study-window-table.c',
   'mmm-tyre-editor.c',
   'mmm-units.c',
   'mmm-vehicle-panel.c',
   'mmm-window.c',
   'mmm-window-files.c',
+  'mmm-window-vehicle.c',
 ) + files('../mmm-data-path.c')
 
 mmm_app_c_args = [
@@ -52,7 +63,9 @@ mmm_app_inc = include_directories('.', '..')
 
 # cli-parallel: the grid's lines on every core, shared with mmm-cli (GLib-free).
 mmm_app_deps = [mmm_gtk_dep, mmm_adapt_dep, mmm_cli_parallel_dep, mmm_core_dep, mmm_plot_dep,
-                mmm_tir_dep, threads_dep, m_dep]
+                mmm_tir_dep, threads_dep, m_dep,
+                # the Study window's KPI names and variant KPIs, shared with mmm-cli study
+                mmm_cli_study_dep]
 
 mmm_app_lib = static_library('mmm-app', mmm_app_sources,
   c_args: mmm_app_c_args,

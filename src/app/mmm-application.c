@@ -223,6 +223,7 @@ mmm_application_startup (GApplication *application)
     { "win.cancel", { "Escape", NULL } },
     { "win.set-baseline", { "<Primary>b", NULL } },
     { "win.export-results", { "<Primary>e", NULL } },
+    { "win.export-report", { "<Primary><Shift>e", NULL } },
     { "win.show-help-overlay", { "<Primary>question", NULL } },
     { "win.show-inputs", { "F9", NULL } },
   };

@@ -4,14 +4,28 @@
 #include <math.h>
 
 #include "mmm-kpi-rows.h"
+#include "mmm-kpi-sidecar.h"
 
-/* The widgets of one KPI row. */
+/* The widgets of one KPI row. A sidecar shows its left and right turns side
+ * by side (value, value_right; delta, delta_right) without C_N, which would
+ * not fit twice. */
 typedef struct {
   const MmmKpiRow *row;
   GtkLabel *value;
+  GtkLabel *value_right;
   GtkLabel *cn;
   GtkLabel *delta;
+  GtkLabel *delta_right;
 } MmmKpiPanelRow;
+
+enum {
+  MMM_KPI_COLUMN_NAME = 0,
+  MMM_KPI_COLUMN_VALUE,
+  MMM_KPI_COLUMN_VALUE_RIGHT,
+  MMM_KPI_COLUMN_CN,
+  MMM_KPI_COLUMN_DELTA,
+  MMM_KPI_COLUMN_DELTA_RIGHT,
+};
 
 /* Per-wheel quantities of the car state zones. */
 enum {
@@ -23,7 +37,9 @@ enum {
 };
 
 typedef struct {
+  GtkLabel *title; /* "Left turn" or "Right turn" for a sidecar, "" for a car */
   GtkLabel *names[MMM_MAX_WHEELS];
+  GtkLabel *quantities[MMM_KPI_WHEEL_N_QUANTITIES];
   GtkLabel *cells[MMM_KPI_WHEEL_N_QUANTITIES][MMM_MAX_WHEELS];
 } MmmKpiPanelWheels;
 
@@ -32,9 +48,8 @@ struct _MmmKpiPanel
   GtkBox parent_instance;
 
   GtkLabel *baseline_label;
-  GtkWidget *side_box;
-  GtkComboBoxText *side_combo;
-  GtkLabel *side_label;
+  GtkWidget *sidecar_frame;
+  GtkGrid *sidecar_grid;
   GtkGrid *entry_grid;
   GtkGrid *limit_grid;
   GtkGrid *limit_state_grid;
@@ -43,10 +58,12 @@ struct _MmmKpiPanel
   GtkGrid *yaw_grid;
   GtkGrid *roll_grid;
 
-  MmmResult *result;   /* shown, for re-showing another turn direction */
+  MmmResult *result;
   MmmResult *baseline;
   GArray *rows; /* MmmKpiPanelRow */
-  MmmKpiPanelWheels wheels[2]; /* zone 3, zone 5 */
+  GtkLabel *headings[MMM_KPI_ZONE_COUNT][2]; /* "Left turn", "Right turn" above the values */
+  MmmKpiPanelWheels wheels[2][2]; /* [zone 3, zone 5][left, right turns] */
+  GtkLabel *sidecar_values[MMM_KPI_SIDECAR_N_ROWS];
 };
 
 G_DEFINE_FINAL_TYPE (MmmKpiPanel, mmm_kpi_panel, GTK_TYPE_BOX)
@@ -86,39 +103,79 @@ mmm_kpi_panel_build_rows (MmmKpiPanel *self)
   for (guint i = 0; i < n_rows; i++)
     {
       GtkGrid *grid = mmm_kpi_panel_zone_grid (self, rows[i].zone);
-      int r = next_row[rows[i].zone]++;
+      MmmKpiZone zone = rows[i].zone;
+      if (next_row[zone] == 0)
+        {
+          /* Row 0: the turn directions of a sidecar, hidden for a car. */
+          self->headings[zone][0] = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE, 0, 1.0f,
+                                                             "mmm-column-heading");
+          self->headings[zone][1] = mmm_kpi_panel_add_label (
+              grid, MMM_KPI_COLUMN_VALUE_RIGHT, 0, 1.0f, "mmm-column-heading");
+          gtk_label_set_text (self->headings[zone][0], _("Left turn"));
+          gtk_label_set_text (self->headings[zone][1], _("Right turn"));
+          next_row[zone] = 1;
+        }
+      int r = next_row[zone]++;
       MmmKpiPanelRow row = { .row = &rows[i] };
-      GtkLabel *name = mmm_kpi_panel_add_label (grid, 0, r, 0.0f, NULL);
+      GtkLabel *name = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_NAME, r, 0.0f, NULL);
 
       gtk_label_set_text (name, _(rows[i].label));
       gtk_widget_set_hexpand (GTK_WIDGET (name), TRUE);
-      row.value = mmm_kpi_panel_add_label (grid, 1, r, 1.0f, "mmm-kpi-value");
-      row.cn = mmm_kpi_panel_add_label (grid, 2, r, 1.0f, "mmm-kpi-value");
+      /* A sidecar's two value columns must not widen the window at 1366 px:
+       * names give way (full text in the tooltip), numbers never do. */
+      gtk_label_set_ellipsize (name, PANGO_ELLIPSIZE_END);
+      gtk_label_set_width_chars (name, 16);
+      gtk_widget_set_tooltip_text (GTK_WIDGET (name), _(rows[i].label));
+      row.value = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE, r, 1.0f, "mmm-kpi-value");
+      row.value_right = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE_RIGHT, r, 1.0f,
+                                                 "mmm-kpi-value");
+      row.cn = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_CN, r, 1.0f, "mmm-kpi-value");
       gtk_style_context_add_class (gtk_widget_get_style_context (GTK_WIDGET (row.cn)),
                                    "dim-label");
-      row.delta = mmm_kpi_panel_add_label (grid, 3, r, 1.0f, "mmm-kpi-value");
+      row.delta = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_DELTA, r, 1.0f, "mmm-kpi-value");
+      row.delta_right = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_DELTA_RIGHT, r, 1.0f,
+                                                 "mmm-kpi-value");
       g_array_append_val (self->rows, row);
     }
 }
 
+/* One block of per-wheel cells from first_row down; a sidecar stacks its
+ * right-turn block under the left-turn one (six wheel columns would not fit). */
 static void
-mmm_kpi_panel_build_wheels (MmmKpiPanel *self, GtkGrid *grid, MmmKpiPanelWheels *wheels)
+mmm_kpi_panel_build_wheels (GtkGrid *grid, MmmKpiPanelWheels *wheels, int first_row)
 {
   static const char *const quantities[MMM_KPI_WHEEL_N_QUANTITIES] = {
     N_("Fy (N)"), N_("SA (deg)"), N_("Fz (N)"), N_("IA (deg)"),
   };
 
+  wheels->title = mmm_kpi_panel_add_label (grid, 0, first_row, 0.0f, "mmm-column-heading");
   for (int w = 0; w < MMM_MAX_WHEELS; w++)
     {
-      wheels->names[w] = mmm_kpi_panel_add_label (grid, w + 1, 0, 1.0f, "mmm-column-heading");
+      wheels->names[w] = mmm_kpi_panel_add_label (grid, w + 1, first_row, 1.0f,
+                                                  "mmm-column-heading");
       gtk_widget_set_hexpand (GTK_WIDGET (wheels->names[w]), TRUE);
     }
   for (int q = 0; q < MMM_KPI_WHEEL_N_QUANTITIES; q++)
     {
-      GtkLabel *name = mmm_kpi_panel_add_label (grid, 0, q + 1, 0.0f, NULL);
-      gtk_label_set_text (name, _(quantities[q]));
+      int r = first_row + q + 1;
+      wheels->quantities[q] = mmm_kpi_panel_add_label (grid, 0, r, 0.0f, NULL);
+      gtk_label_set_text (wheels->quantities[q], _(quantities[q]));
       for (int w = 0; w < MMM_MAX_WHEELS; w++)
-        wheels->cells[q][w] = mmm_kpi_panel_add_label (grid, w + 1, q + 1, 1.0f, "mmm-kpi-value");
+        wheels->cells[q][w] = mmm_kpi_panel_add_label (grid, w + 1, r, 1.0f, "mmm-kpi-value");
+    }
+}
+
+static void
+mmm_kpi_panel_show_wheel_block (MmmKpiPanelWheels *wheels, gboolean visible)
+{
+  gtk_widget_set_visible (GTK_WIDGET (wheels->title), visible);
+  for (int w = 0; w < MMM_MAX_WHEELS; w++)
+    gtk_widget_set_visible (GTK_WIDGET (wheels->names[w]), visible);
+  for (int q = 0; q < MMM_KPI_WHEEL_N_QUANTITIES; q++)
+    {
+      gtk_widget_set_visible (GTK_WIDGET (wheels->quantities[q]), visible);
+      for (int w = 0; w < MMM_MAX_WHEELS; w++)
+        gtk_widget_set_visible (GTK_WIDGET (wheels->cells[q][w]), visible);
     }
 }
 
@@ -173,26 +230,44 @@ mmm_kpi_panel_set_delta (GtkLabel *label, const MmmKpiRow *row, const MmmKpiValu
 }
 
 static void
-mmm_kpi_panel_show_row (MmmKpiPanelRow *row, const MmmKpis *kpis, const MmmKpis *baseline)
+mmm_kpi_panel_show_value (GtkLabel *label, const MmmKpiRow *row, const MmmKpis *kpis)
 {
-  const MmmKpiValue *value = mmm_kpi_row_value (row->row, kpis);
-  const MmmKpiValue *cn = mmm_kpi_row_cn (row->row, kpis);
+  const MmmKpiValue *value = mmm_kpi_row_value (row, kpis);
 
   if (!value->available)
-    mmm_kpi_panel_set_unavailable (row->value, value->reason);
-  else
     {
-      gboolean edge = mmm_kpi_row_at_grid_edge (row->row, kpis);
-      mmm_kpi_panel_set_number (row->value, value->value * row->row->scale, row->row->digits,
-                                _(row->row->unit),
-                                edge ? _("On the edge of the grid: the true extreme may lie "
-                                         "outside it; widen the δ or β range")
-                                     : NULL);
-      GtkStyleContext *style = gtk_widget_get_style_context (GTK_WIDGET (row->value));
-      if (edge)
-        gtk_style_context_add_class (style, "mmm-warning");
-      else
-        gtk_style_context_remove_class (style, "mmm-warning");
+      mmm_kpi_panel_set_unavailable (label, value->reason);
+      return;
+    }
+  gboolean edge = mmm_kpi_row_at_grid_edge (row, kpis);
+  mmm_kpi_panel_set_number (label, value->value * row->scale, row->digits, _(row->unit),
+                            edge ? _("On the edge of the grid: the true extreme may lie "
+                                     "outside it; widen the δ or β range")
+                                 : NULL);
+  GtkStyleContext *style = gtk_widget_get_style_context (GTK_WIDGET (label));
+  if (edge)
+    gtk_style_context_add_class (style, "mmm-warning");
+  else
+    gtk_style_context_remove_class (style, "mmm-warning");
+}
+
+/* right and right_baseline are the right turns of a sidecar, NULL for a car. */
+static void
+mmm_kpi_panel_show_row (MmmKpiPanelRow *row, const MmmKpis *kpis, const MmmKpis *baseline,
+                        const MmmKpis *right, const MmmKpis *right_baseline)
+{
+  const MmmKpiValue *cn = right == NULL ? mmm_kpi_row_cn (row->row, kpis) : NULL;
+
+  mmm_kpi_panel_show_value (row->value, row->row, kpis);
+  gtk_widget_set_visible (GTK_WIDGET (row->value_right), right != NULL);
+  gtk_widget_set_visible (GTK_WIDGET (row->delta_right), right != NULL && right_baseline != NULL);
+  if (right != NULL)
+    {
+      mmm_kpi_panel_show_value (row->value_right, row->row, right);
+      mmm_kpi_panel_set_delta (row->delta_right, row->row, mmm_kpi_row_value (row->row, right),
+                               right_baseline != NULL
+                                   ? mmm_kpi_row_value (row->row, right_baseline)
+                                   : NULL);
     }
   if (cn == NULL)
     gtk_label_set_text (row->cn, "");
@@ -206,13 +281,14 @@ mmm_kpi_panel_show_row (MmmKpiPanelRow *row, const MmmKpis *kpis, const MmmKpis 
       gtk_widget_set_tooltip_text (GTK_WIDGET (row->cn),
                                    _("Yaw moment coefficient C_N = N / (m g l)"));
     }
-  mmm_kpi_panel_set_delta (row->delta, row->row, value,
+  mmm_kpi_panel_set_delta (row->delta, row->row, mmm_kpi_row_value (row->row, kpis),
                            baseline != NULL ? mmm_kpi_row_value (row->row, baseline) : NULL);
 }
 
 static void
 mmm_kpi_panel_show_wheels (MmmKpiPanelWheels *wheels, const MmmKpiCarState *state)
 {
+  mmm_kpi_panel_show_wheel_block (wheels, TRUE);
   for (int w = 0; w < MMM_MAX_WHEELS; w++)
     {
       gboolean present = state != NULL && w < state->n_wheels;
@@ -246,48 +322,51 @@ mmm_kpi_panel_show_wheels (MmmKpiPanelWheels *wheels, const MmmKpiCarState *stat
     }
 }
 
-static MmmKpiSide
-mmm_kpi_panel_side (MmmKpiPanel *self)
-{
-  return gtk_combo_box_get_active (GTK_COMBO_BOX (self->side_combo)) == 1 ? MMM_KPI_SIDE_RIGHT
-                                                                           : MMM_KPI_SIDE_LEFT;
-}
-
 static void
-mmm_kpi_panel_show_sides (MmmKpiPanel *self)
+mmm_kpi_panel_show_sides (MmmKpiPanel *self, gboolean sidecar)
 {
-  const MmmSidecarKpis *sidecar = mmm_result_get_sidecar_kpis (self->result);
-
-  gtk_widget_set_visible (self->side_box, sidecar != NULL);
-  if (sidecar == NULL)
-    return;
-  g_autofree char *limit = sidecar->grip_ratio_limit.available
-                               ? g_strdup_printf ("%.3f", sidecar->grip_ratio_limit.value)
-                               : g_strdup (mmm_kpi_panel_unavailable);
-  g_autofree char *steady = sidecar->grip_ratio_steady.available
-                                ? g_strdup_printf ("%.3f", sidecar->grip_ratio_steady.value)
-                                : g_strdup (mmm_kpi_panel_unavailable);
-  /* TRANSLATORS: the sidecar's left/right grip ratio at the limit and in steady state */
-  g_autofree char *text = g_strdup_printf (_("Grip left / right: %s at the limit, %s in steady "
-                                             "state"),
-                                           limit, steady);
-  gtk_label_set_text (self->side_label, text);
+  for (int z = 0; z < MMM_KPI_ZONE_COUNT; z++)
+    for (int side = 0; side < 2; side++)
+      if (self->headings[z][side] != NULL)
+        gtk_widget_set_visible (GTK_WIDGET (self->headings[z][side]), sidecar);
+  for (int z = 0; z < 2; z++)
+    {
+      gtk_label_set_text (self->wheels[z][0].title, sidecar ? _("Left turn") : "");
+      gtk_label_set_text (self->wheels[z][1].title, _("Right turn"));
+      if (!sidecar)
+        mmm_kpi_panel_show_wheel_block (&self->wheels[z][1], FALSE);
+    }
+  gtk_widget_set_visible (self->sidecar_frame, sidecar);
 }
 
 static void
 mmm_kpi_panel_refresh (MmmKpiPanel *self)
 {
-  MmmKpiSide side = mmm_kpi_panel_side (self);
-  const MmmKpis *kpis = mmm_result_get_side_kpis (self->result, side);
-  const MmmKpis *base = self->baseline != NULL ? mmm_result_get_side_kpis (self->baseline, side)
-                                               : NULL;
+  const MmmSidecarKpis *sidecar = mmm_result_get_sidecar_kpis (self->result);
+  const MmmKpis *kpis = mmm_result_get_side_kpis (self->result, MMM_KPI_SIDE_LEFT);
+  const MmmKpis *base = self->baseline != NULL
+                            ? mmm_result_get_side_kpis (self->baseline, MMM_KPI_SIDE_LEFT)
+                            : NULL;
+  const MmmKpis *right = sidecar != NULL ? &sidecar->right : NULL;
+  /* A car baseline has no right turns to compare a sidecar's with. */
+  const MmmKpis *right_base = right != NULL && self->baseline != NULL
+                                      && mmm_result_get_sidecar_kpis (self->baseline) != NULL
+                                  ? mmm_result_get_side_kpis (self->baseline, MMM_KPI_SIDE_RIGHT)
+                                  : NULL;
 
   for (guint i = 0; i < self->rows->len; i++)
-    mmm_kpi_panel_show_row (&g_array_index (self->rows, MmmKpiPanelRow, i), kpis, base);
-  mmm_kpi_panel_show_wheels (&self->wheels[0], &kpis->limit_state);
-  mmm_kpi_panel_show_wheels (&self->wheels[1], &kpis->steady_state);
+    mmm_kpi_panel_show_row (&g_array_index (self->rows, MmmKpiPanelRow, i), kpis, base, right,
+                            right_base);
+  mmm_kpi_panel_show_wheels (&self->wheels[0][0], &kpis->limit_state);
+  mmm_kpi_panel_show_wheels (&self->wheels[1][0], &kpis->steady_state);
+  if (right != NULL)
+    {
+      mmm_kpi_panel_show_wheels (&self->wheels[0][1], &right->limit_state);
+      mmm_kpi_panel_show_wheels (&self->wheels[1][1], &right->steady_state);
+      mmm_kpi_sidecar_show (self->sidecar_values, sidecar);
+    }
+  mmm_kpi_panel_show_sides (self, right != NULL);
   gtk_widget_set_visible (GTK_WIDGET (self->baseline_label), self->baseline != NULL);
-  mmm_kpi_panel_show_sides (self);
 }
 
 void
@@ -301,13 +380,6 @@ mmm_kpi_panel_show (MmmKpiPanel *self, MmmResult *result, MmmResult *baseline)
   mmm_kpi_panel_refresh (self);
 }
 
-static void
-mmm_kpi_panel_side_changed_cb (GtkComboBox *combo, MmmKpiPanel *self)
-{
-  if (self->result != NULL)
-    mmm_kpi_panel_refresh (self);
-}
-
 void
 mmm_kpi_panel_clear (MmmKpiPanel *self, const char *reason)
 {
@@ -317,17 +389,20 @@ mmm_kpi_panel_clear (MmmKpiPanel *self, const char *reason)
     {
       MmmKpiPanelRow *row = &g_array_index (self->rows, MmmKpiPanelRow, i);
       mmm_kpi_panel_set_unavailable (row->value, reason);
+      gtk_widget_set_visible (GTK_WIDGET (row->value_right), FALSE);
+      gtk_widget_set_visible (GTK_WIDGET (row->delta_right), FALSE);
       gtk_label_set_text (row->cn, "");
       gtk_label_set_text (row->delta, "");
     }
-  mmm_kpi_panel_show_wheels (&self->wheels[0], NULL);
-  mmm_kpi_panel_show_wheels (&self->wheels[1], NULL);
   for (int z = 0; z < 2; z++)
-    for (int q = 0; q < MMM_KPI_WHEEL_N_QUANTITIES; q++)
-      for (int w = 0; w < MMM_MAX_WHEELS; w++)
-        gtk_widget_set_tooltip_text (GTK_WIDGET (self->wheels[z].cells[q][w]), reason);
+    {
+      mmm_kpi_panel_show_wheels (&self->wheels[z][0], NULL);
+      for (int q = 0; q < MMM_KPI_WHEEL_N_QUANTITIES; q++)
+        for (int w = 0; w < MMM_MAX_WHEELS; w++)
+          gtk_widget_set_tooltip_text (GTK_WIDGET (self->wheels[z][0].cells[q][w]), reason);
+    }
+  mmm_kpi_panel_show_sides (self, FALSE);
   gtk_widget_set_visible (GTK_WIDGET (self->baseline_label), FALSE);
-  gtk_widget_set_visible (self->side_box, FALSE);
   g_clear_object (&self->result);
   g_clear_object (&self->baseline);
 }
@@ -347,9 +422,18 @@ mmm_kpi_panel_find_row (MmmKpiPanel *self, const char *key)
 const char *
 mmm_kpi_panel_get_value_text (MmmKpiPanel *self, const char *key)
 {
+  return mmm_kpi_panel_get_side_text (self, key, MMM_KPI_SIDE_LEFT);
+}
+
+const char *
+mmm_kpi_panel_get_side_text (MmmKpiPanel *self, const char *key, MmmKpiSide side)
+{
   g_return_val_if_fail (MMM_IS_KPI_PANEL (self), NULL);
   MmmKpiPanelRow *row = mmm_kpi_panel_find_row (self, key);
-  return row != NULL ? gtk_label_get_text (row->value) : NULL;
+  if (row != NULL)
+    return gtk_label_get_text (side == MMM_KPI_SIDE_RIGHT ? row->value_right : row->value);
+  int index = mmm_kpi_sidecar_find (key);
+  return index >= 0 ? gtk_label_get_text (self->sidecar_values[index]) : NULL;
 }
 
 const char *
@@ -381,10 +465,8 @@ mmm_kpi_panel_class_init (MmmKpiPanelClass *klass)
 
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/kpi-panel.ui");
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, baseline_label);
-  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, side_box);
-  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, side_combo);
-  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, side_label);
-  gtk_widget_class_bind_template_callback (widget_class, mmm_kpi_panel_side_changed_cb);
+  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, sidecar_frame);
+  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, sidecar_grid);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, entry_grid);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, limit_grid);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, limit_state_grid);
@@ -398,12 +480,16 @@ static void
 mmm_kpi_panel_init (MmmKpiPanel *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
-  gtk_combo_box_set_active (GTK_COMBO_BOX (self->side_combo), 0);
   self->rows = g_array_new (FALSE, TRUE, sizeof (MmmKpiPanelRow));
   /* Rows come from the table in mmm-kpi-rows.c: one list decides what is shown. */
   mmm_kpi_panel_build_rows (self);
-  mmm_kpi_panel_build_wheels (self, self->limit_state_grid, &self->wheels[0]);
-  mmm_kpi_panel_build_wheels (self, self->steady_state_grid, &self->wheels[1]);
+  for (int side = 0; side < 2; side++)
+    {
+      int first_row = side * (MMM_KPI_WHEEL_N_QUANTITIES + 1);
+      mmm_kpi_panel_build_wheels (self->limit_state_grid, &self->wheels[0][side], first_row);
+      mmm_kpi_panel_build_wheels (self->steady_state_grid, &self->wheels[1][side], first_row);
+    }
+  mmm_kpi_sidecar_build (self->sidecar_grid, self->sidecar_values);
   mmm_kpi_panel_clear (self, _("No result yet: run the simulation"));
 }
 

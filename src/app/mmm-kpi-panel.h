@@ -1,6 +1,7 @@
 /* "Result KPIs": the seven zones of MODEL.md §11 for the current result, with
- * the difference to the baseline when one is set. A value that could not be
- * computed shows "—" and says why in its tooltip. */
+ * the difference to the baseline when one is set; a sidecar's left and right
+ * turns side by side, with its own left-against-right zone. A value that
+ * could not be computed shows "—" and says why in its tooltip. */
 #pragma once
 
 #include <gtk/gtk.h>
@@ -24,5 +25,10 @@ void mmm_kpi_panel_clear (MmmKpiPanel *self, const char *reason);
  * and exports; NULL for an unknown key. */
 const char *mmm_kpi_panel_get_value_text (MmmKpiPanel *self, const char *key);
 const char *mmm_kpi_panel_get_delta_text (MmmKpiPanel *self, const char *key);
+
+/* The value text of row key for one turn direction (a sidecar's right-turn
+ * column with MMM_KPI_SIDE_RIGHT); also the sidecar rows ("sidecar.pull",
+ * see mmm-kpi-sidecar.c). */
+const char *mmm_kpi_panel_get_side_text (MmmKpiPanel *self, const char *key, MmmKpiSide side);
 
 G_END_DECLS

@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "mmm-gerror.h"
+#include "mmm-plot-strings.h"
 
 /* Zoom factor of one scroll step. */
 #define MMM_PLOT_AREA_ZOOM_STEP 1.2
@@ -473,6 +474,7 @@ static void
 mmm_plot_area_init (MmmPlotArea *self)
 {
   mmm_plot_style_init (&self->style);
+  mmm_plot_strings_translate (&self->style.strings);
   mmm_plot_view_init (&self->view);
   gtk_widget_add_events (GTK_WIDGET (self), GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK
                                                 | GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK

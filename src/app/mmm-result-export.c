@@ -2,7 +2,9 @@
 
 #include <math.h>
 
+#include "mmm-gerror.h"
 #include "mmm-kpi-rows.h"
+#include "mmm-report-pages.h"
 
 /* g_ascii_formatd is locale-independent, unlike printf under setlocale. */
 static void
@@ -98,4 +100,26 @@ mmm_result_export_file (MmmResult *result, const char *path, GError **error)
                                                             : mmm_result_export_csv (result);
 
   return g_file_set_contents (path, text, -1, error);
+}
+
+gboolean
+mmm_result_export_report (MmmResult *result, const char *path, GError **error)
+{
+  g_autoptr (GDateTime) now = g_date_time_new_now_local ();
+  g_autofree char *date = g_date_time_format (now, "%Y-%m-%d %H:%M");
+  const MmmRunResult *run = mmm_result_get_run (result);
+  /* The result's own plot run, one run per report as the CLI draws it. */
+  MmmPlotDiagram diagram = { mmm_result_get_plot_run (result), 1, NULL, NULL };
+  MmmReport report = { run, &diagram, date };
+  g_autofree char *title = g_strdup_printf ("mmm report: %s", run->setup.name);
+  MmmError core_error = { 0 };
+
+  if (mmm_plot_export_pdf_pages (path, title, MMM_REPORT_WIDTH_PT, MMM_REPORT_HEIGHT_PT,
+                                 MMM_REPORT_PAGES, mmm_report_draw_page_cb, &report, &core_error)
+      != MMM_OK)
+    {
+      mmm_gerror_from_core (error, &core_error);
+      return FALSE;
+    }
+  return TRUE;
 }

@@ -16,4 +16,9 @@ char *mmm_result_export_json (MmmResult *result);
 /* .json writes the KPIs, anything else the CSV. */
 gboolean mmm_result_export_file (MmmResult *result, const char *path, GError **error);
 
+/* The printable A4 report of `mmm-cli report` (MMM_REPORT_PAGES pages: setup,
+ * KPIs, the four plots) as a PDF at path. The pages are in English, as the
+ * CLI's, so a report reads the same whoever exported it. */
+gboolean mmm_result_export_report (MmmResult *result, const char *path, GError **error);
+
 G_END_DECLS

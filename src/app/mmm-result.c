@@ -144,6 +144,13 @@ mmm_result_get_elapsed (MmmResult *self)
   return self->elapsed_s;
 }
 
+const MmmRunResult *
+mmm_result_get_run (MmmResult *self)
+{
+  g_return_val_if_fail (MMM_IS_RESULT (self), NULL);
+  return &self->run;
+}
+
 const MmmPlotRun *
 mmm_result_get_plot_run (MmmResult *self)
 {

@@ -37,6 +37,10 @@ const MmmKpis *mmm_result_get_side_kpis (MmmResult *self, MmmKpiSide side);
 const MmmSidecarKpis *mmm_result_get_sidecar_kpis (MmmResult *self);
 double mmm_result_get_elapsed (MmmResult *self);
 
+/* The run as src/adapt produced it (valid as long as the result): for the
+ * report, which `mmm-cli report` draws from the same struct. */
+const MmmRunResult *mmm_result_get_run (MmmResult *self);
+
 /* The result as the plot library reads it (valid as long as the result). */
 const MmmPlotRun *mmm_result_get_plot_run (MmmResult *self);
 

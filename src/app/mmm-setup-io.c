@@ -70,18 +70,23 @@ mmm_setup_io_rebase_tyres (MmmSetup *setup, const char *from_dir, const char *to
 
   mmm_setup_io_rebase_tyre (&setup->car.tyre_front, from_dir, to);
   mmm_setup_io_rebase_tyre (&setup->car.tyre_rear, from_dir, to);
+  /* Both vehicles' tyres: a setup keeps the other type's inputs for switching back. */
+  mmm_setup_io_rebase_tyre (&setup->sidecar.front.tyre, from_dir, to);
+  mmm_setup_io_rebase_tyre (&setup->sidecar.rear.tyre, from_dir, to);
+  mmm_setup_io_rebase_tyre (&setup->sidecar.side.tyre, from_dir, to);
 }
 
-void
-mmm_setup_io_new_from_template (MmmSetup *setup)
+gboolean
+mmm_setup_io_load_template (const char *name, MmmSetup *setup)
 {
   char path[4096];
+  g_autofree char *relative = g_build_filename ("setups", name, NULL);
 
-  mmm_data_path ("setups/fsae.yaml", path, sizeof path);
+  mmm_data_path (relative, path, sizeof path);
   if (!mmm_setup_io_load (path, setup, NULL))
     {
       mmm_setup_init (setup);
-      return;
+      return FALSE;
     }
   g_autofree char *dir = g_path_get_dirname (path);
   mmm_setup_io_rebase_tyres (setup, dir, NULL);
@@ -89,4 +94,11 @@ mmm_setup_io_new_from_template (MmmSetup *setup)
   setup->path[0] = '\0';
   free (setup->notes);
   setup->notes = NULL;
+  return TRUE;
+}
+
+void
+mmm_setup_io_new_from_template (MmmSetup *setup)
+{
+  mmm_setup_io_load_template ("fsae.yaml", setup);
 }

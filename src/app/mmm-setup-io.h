@@ -24,6 +24,11 @@ void mmm_setup_io_rebase_tyres (MmmSetup *setup, const char *from_dir, const cha
  * made absolute, no name, no notes), or mmm's defaults if it cannot be read. */
 void mmm_setup_io_new_from_template (MmmSetup *setup);
 
+/* Reads the bundled setup data/setups/<name> as an unsaved template (tyre
+ * paths absolute, no name, path or notes). FALSE, and mmm's defaults in
+ * *setup (which must own nothing), when it cannot be read. */
+gboolean mmm_setup_io_load_template (const char *name, MmmSetup *setup);
+
 /* Validates setup; on error *key_out (may be NULL) receives the dotted key of
  * the offending value (free with g_free). */
 gboolean mmm_setup_io_validate (const MmmSetup *setup, char **key_out, GError **error);

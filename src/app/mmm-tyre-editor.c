@@ -39,7 +39,21 @@ static MmmTyreSpec *
 mmm_tyre_editor_spec (MmmTyreEditor *self)
 {
   MmmSetup *setup = mmm_document_edit (self->document);
-  return self->axle == MMM_AXLE_FRONT ? &setup->car.tyre_front : &setup->car.tyre_rear;
+
+  switch (self->axle)
+    {
+    case MMM_AXLE_REAR:
+      return &setup->car.tyre_rear;
+    case MMM_AXLE_SIDECAR_FRONT:
+      return &setup->sidecar.front.tyre;
+    case MMM_AXLE_SIDECAR_REAR:
+      return &setup->sidecar.rear.tyre;
+    case MMM_AXLE_SIDECAR_SIDE:
+      return &setup->sidecar.side.tyre;
+    case MMM_AXLE_FRONT:
+    default:
+      return &setup->car.tyre_front;
+    }
 }
 
 static void
@@ -240,8 +254,11 @@ mmm_tyre_editor_constructed (GObject *object)
 
   G_OBJECT_CLASS (mmm_tyre_editor_parent_class)->constructed (object);
   g_return_if_fail (MMM_IS_DOCUMENT (self->document));
-  gtk_label_set_text (self->title_label,
-                      self->axle == MMM_AXLE_FRONT ? _("Front axle") : _("Rear axle"));
+  static const char *const titles[] = {
+    N_("Front axle"), N_("Rear axle"), N_("Front wheel"), N_("Rear wheel"), N_("Side wheel"),
+  };
+
+  gtk_label_set_text (self->title_label, _(titles[self->axle]));
   mmm_tyre_editor_load (self);
 }
 
@@ -296,9 +313,9 @@ mmm_tyre_editor_class_init (MmmTyreEditorClass *klass)
   mmm_tyre_editor_props[PROP_DOCUMENT] =
       g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
                            G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
-  /* An MmmAxle; int rather than a registered enum type for two values. */
+  /* An MmmAxle; int rather than a registered enum type for a private list. */
   mmm_tyre_editor_props[PROP_AXLE] =
-      g_param_spec_int ("axle", NULL, NULL, MMM_AXLE_FRONT, MMM_AXLE_REAR, MMM_AXLE_FRONT,
+      g_param_spec_int ("axle", NULL, NULL, MMM_AXLE_FRONT, MMM_AXLE_SIDECAR_SIDE, MMM_AXLE_FRONT,
                         G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, mmm_tyre_editor_props);
 

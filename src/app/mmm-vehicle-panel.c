@@ -58,8 +58,6 @@ struct _MmmVehiclePanel
   GtkBox *tyre_front_box;
   GtkBox *tyre_rear_box;
   GtkTextBuffer *notes_buffer;
-  GtkWidget *sidecar_notice;
-  GtkWidget *notes_frame;
 
   MmmTyreEditor *tyre_front_editor;
   MmmTyreEditor *tyre_rear_editor;
@@ -138,20 +136,6 @@ mmm_vehicle_panel_show_steering_mode (MmmVehiclePanel *self, MmmSteeringMode mod
   gtk_widget_set_visible (self->steer_ratio_grid, mode == MMM_STEERING_RATIO_ACKERMANN);
 }
 
-/* Sidecar inputs arrive with their own panel; until then a sidecar setup
- * shows why the car inputs are greyed out instead of misleading zeros. */
-static void
-mmm_vehicle_panel_show_vehicle_type (MmmVehiclePanel *self, MmmVehicleType type)
-{
-  g_autoptr (GList) children = gtk_container_get_children (GTK_CONTAINER (self));
-  gboolean car = type == MMM_VEHICLE_CAR;
-
-  gtk_widget_set_visible (self->sidecar_notice, !car);
-  for (GList *l = children; l != NULL; l = l->next)
-    if (l->data != self->sidecar_notice && l->data != self->notes_frame)
-      gtk_widget_set_sensitive (l->data, car);
-}
-
 void
 mmm_vehicle_panel_load (MmmVehiclePanel *self)
 {
@@ -168,7 +152,6 @@ mmm_vehicle_panel_load (MmmVehiclePanel *self)
   gtk_text_buffer_set_text (self->notes_buffer, setup->notes != NULL ? setup->notes : "", -1);
   mmm_tyre_editor_load (self->tyre_front_editor);
   mmm_tyre_editor_load (self->tyre_rear_editor);
-  mmm_vehicle_panel_show_vehicle_type (self, setup->vehicle_type);
   self->loading = FALSE;
 }
 
@@ -377,8 +360,6 @@ mmm_vehicle_panel_class_init (MmmVehiclePanelClass *klass)
   CHILD (tyre_front_box);
   CHILD (tyre_rear_box);
   CHILD (notes_buffer);
-  CHILD (sidecar_notice);
-  CHILD (notes_frame);
 #undef CHILD
   gtk_widget_class_bind_template_callback (widget_class, mmm_vehicle_panel_steering_mode_changed_cb);
   gtk_widget_class_bind_template_callback (widget_class, mmm_vehicle_panel_rear_driven_toggled_cb);

@@ -354,6 +354,38 @@ mmm_window_export_plot_action_cb (GSimpleAction *action, GVariant *param, gpoint
   gtk_native_dialog_show (GTK_NATIVE_DIALOG (dialog));
 }
 
+static void
+mmm_window_export_report_response_cb (GtkNativeDialog *dialog, int response, MmmWindow *self)
+{
+  g_autofree char *path = NULL;
+  g_autoptr (GError) error = NULL;
+
+  if (response == GTK_RESPONSE_ACCEPT)
+    path = gtk_file_chooser_get_filename (GTK_FILE_CHOOSER (dialog));
+  g_object_unref (dialog);
+  if (path == NULL || self->result == NULL)
+    return;
+  /* Six pages of vector drawing: well under a second, so no background task. */
+  if (!mmm_result_export_report (self->result, path, &error))
+    mmm_window_show_error (self, _("The report could not be exported"), error);
+}
+
+static void
+mmm_window_export_report_action_cb (GSimpleAction *action, GVariant *param, gpointer user_data)
+{
+  MmmWindow *self = MMM_WINDOW (user_data);
+  static const char *const pdf[] = { "*.pdf", NULL };
+  GtkFileChooserNative *dialog = gtk_file_chooser_native_new (
+      _("Export Report"), GTK_WINDOW (self), GTK_FILE_CHOOSER_ACTION_SAVE, _("_Export"),
+      _("_Cancel"));
+
+  gtk_file_chooser_set_do_overwrite_confirmation (GTK_FILE_CHOOSER (dialog), TRUE);
+  gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog), mmm_window_filter (_("PDF"), pdf));
+  gtk_file_chooser_set_current_name (GTK_FILE_CHOOSER (dialog), "report.pdf");
+  g_signal_connect (dialog, "response", G_CALLBACK (mmm_window_export_report_response_cb), self);
+  gtk_native_dialog_show (GTK_NATIVE_DIALOG (dialog));
+}
+
 const GActionEntry mmm_window_file_actions[] = {
   { "new", mmm_window_new_action_cb, NULL, NULL, NULL, { 0 } },
   { "open", mmm_window_open_action_cb, NULL, NULL, NULL, { 0 } },
@@ -361,6 +393,7 @@ const GActionEntry mmm_window_file_actions[] = {
   { "save-as", mmm_window_save_as_action_cb, NULL, NULL, NULL, { 0 } },
   { "export-results", mmm_window_export_results_action_cb, NULL, NULL, NULL, { 0 } },
   { "export-plot", mmm_window_export_plot_action_cb, NULL, NULL, NULL, { 0 } },
+  { "export-report", mmm_window_export_report_action_cb, NULL, NULL, NULL, { 0 } },
 };
 const gsize mmm_window_n_file_actions = G_N_ELEMENTS (mmm_window_file_actions);
 
@@ -374,15 +407,20 @@ typedef struct {
 static void
 mmm_window_tyre_drop_response_cb (GtkDialog *dialog, int response, MmmWindowTyreDrop *drop)
 {
+  gboolean sidecar = mmm_document_get_setup (drop->self->document)->vehicle_type
+                     == MMM_VEHICLE_SIDECAR;
+
   gtk_widget_destroy (GTK_WIDGET (dialog));
-  for (int axle = MMM_AXLE_FRONT; axle <= MMM_AXLE_REAR; axle++)
+  for (int i = 0; i < (sidecar ? 3 : 2); i++)
     {
       g_autoptr (GError) error = NULL;
-      /* Response ids: 1 front, 2 rear, 3 both. */
-      if (response <= 0 || !(response & (1 << axle)))
+      /* Response ids are bit sets: 1 front, 2 rear, 4 side (a sidecar's wheel). */
+      if (response <= 0 || !(response & (1 << i)))
         continue;
-      MmmTyreEditor *editor = mmm_vehicle_panel_get_tyre_editor (drop->self->vehicle_panel,
-                                                                 (MmmAxle) axle);
+      MmmTyreEditor *editor
+          = sidecar ? mmm_sidecar_panel_get_tyre_editor (drop->self->sidecar_panel,
+                                                         (MmmAxle) (MMM_AXLE_SIDECAR_FRONT + i))
+                    : mmm_vehicle_panel_get_tyre_editor (drop->self->vehicle_panel, (MmmAxle) i);
       if (!mmm_tyre_editor_load_tir (editor, drop->path, &error))
         {
           mmm_window_show_error (drop->self, _("The tyre file could not be read"), error);
@@ -399,14 +437,20 @@ mmm_window_ask_tyre_axle (MmmWindow *self, const char *path)
 {
   MmmWindowTyreDrop *drop = g_new0 (MmmWindowTyreDrop, 1);
   g_autofree char *name = g_path_get_basename (path);
+  gboolean sidecar = mmm_document_get_setup (self->document)->vehicle_type == MMM_VEHICLE_SIDECAR;
   GtkWidget *dialog = gtk_message_dialog_new (
       GTK_WINDOW (self), GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT, GTK_MESSAGE_QUESTION,
-      GTK_BUTTONS_NONE, _("Use “%s” on which axle?"), name);
+      GTK_BUTTONS_NONE, sidecar ? _("Use “%s” on which wheel?") : _("Use “%s” on which axle?"),
+      name);
 
   drop->self = g_object_ref (self);
   drop->path = g_strdup (path);
-  gtk_dialog_add_buttons (GTK_DIALOG (dialog), _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Front"), 1,
-                          _("_Rear"), 2, _("_Both"), 3, NULL);
+  if (sidecar)
+    gtk_dialog_add_buttons (GTK_DIALOG (dialog), _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Front"),
+                            1, _("_Rear"), 2, _("_Side"), 4, _("_All"), 7, NULL);
+  else
+    gtk_dialog_add_buttons (GTK_DIALOG (dialog), _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Front"),
+                            1, _("_Rear"), 2, _("_Both"), 3, NULL);
   g_signal_connect (dialog, "response", G_CALLBACK (mmm_window_tyre_drop_response_cb), drop);
   gtk_widget_show (dialog);
 }

@@ -16,7 +16,10 @@ struct _MmmWindow
   GtkNotebook *input_notebook;
   GtkWidget *vehicle_tab_label;
   GtkWidget *simulation_tab_label;
+  GtkComboBox *vehicle_type_combo;
+  GtkStack *vehicle_stack;
   GtkScrolledWindow *vehicle_scroller;
+  GtkScrolledWindow *sidecar_scroller;
   GtkScrolledWindow *simulation_scroller;
   GtkPaned *result_paned;
   GtkBox *plot_box;
@@ -26,6 +29,7 @@ struct _MmmWindow
 
   /* Composed in mmm_window_init (custom types stay out of the .ui files). */
   MmmVehiclePanel *vehicle_panel;
+  MmmSidecarPanel *sidecar_panel;
   MmmSimulationPanel *simulation_panel;
   MmmStatusPanel *status_panel;
   MmmKpiPanel *kpi_panel;
@@ -45,6 +49,13 @@ void mmm_window_update_title (MmmWindow *self);
 void mmm_window_validate (MmmWindow *self);
 void mmm_window_update_actions (MmmWindow *self);
 void mmm_window_show_error (MmmWindow *self, const char *primary, const GError *error);
+
+/* mmm-window-vehicle.c: the Vehicle tab (type choice, car or sidecar panel) */
+void mmm_window_vehicle_compose (MmmWindow *self);
+void mmm_window_vehicle_load (MmmWindow *self);
+void mmm_window_vehicle_clear_marks (MmmWindow *self);
+gboolean mmm_window_vehicle_mark_invalid (MmmWindow *self, const char *key, const char *reason);
+void mmm_window_vehicle_type_changed_cb (GtkComboBox *combo, MmmWindow *self);
 
 /* mmm-window-files.c */
 void mmm_window_files_init (MmmWindow *self);

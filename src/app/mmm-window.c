@@ -5,6 +5,7 @@
 
 #include "mmm-field.h"
 #include "mmm-setup-io.h"
+#include "mmm-study-window.h"
 
 G_DEFINE_FINAL_TYPE (MmmWindow, mmm_window, GTK_TYPE_APPLICATION_WINDOW)
 
@@ -35,6 +36,7 @@ mmm_window_update_actions (MmmWindow *self)
   mmm_window_set_action_enabled (self, "clear-baseline", self->baseline != NULL);
   mmm_window_set_action_enabled (self, "export-results", self->result != NULL);
   mmm_window_set_action_enabled (self, "export-plot", self->result != NULL);
+  mmm_window_set_action_enabled (self, "export-report", self->result != NULL);
 }
 
 void
@@ -79,7 +81,7 @@ mmm_window_validate (MmmWindow *self)
 
   gboolean in_vehicle = FALSE, in_simulation = FALSE;
 
-  mmm_vehicle_panel_clear_marks (self->vehicle_panel);
+  mmm_window_vehicle_clear_marks (self);
   mmm_simulation_panel_clear_marks (self->simulation_panel);
   g_clear_pointer (&self->input_error, g_free);
 
@@ -93,7 +95,7 @@ mmm_window_validate (MmmWindow *self)
       self->input_error = g_strdup (error->message);
       if (key != NULL)
         {
-          in_vehicle = mmm_vehicle_panel_mark_invalid (self->vehicle_panel, key, error->message);
+          in_vehicle = mmm_window_vehicle_mark_invalid (self, key, error->message);
           in_simulation = !in_vehicle && mmm_simulation_panel_mark_invalid (self->simulation_panel,
                                                                            key, error->message);
         }
@@ -163,7 +165,7 @@ mmm_window_document_changed_cb (MmmDocument *document, MmmWindow *self)
 static void
 mmm_window_document_replaced_cb (MmmDocument *document, MmmWindow *self)
 {
-  mmm_vehicle_panel_load (self->vehicle_panel);
+  mmm_window_vehicle_load (self);
   mmm_simulation_panel_load (self->simulation_panel);
   mmm_window_update_title (self);
   g_clear_object (&self->result);
@@ -256,6 +258,30 @@ mmm_window_live_action_cb (GSimpleAction *action, GVariant *state, gpointer user
     mmm_runner_run_later (self->runner);
 }
 
+void
+mmm_window_load_variant (MmmWindow *self, const MmmSetup *variant,
+                         gboolean set_original_as_baseline)
+{
+  MmmSetup copy;
+  g_autofree char *path = NULL;
+
+  g_return_if_fail (MMM_IS_WINDOW (self));
+  if (mmm_setup_copy (&copy, variant) != MMM_OK)
+    return;
+  if (set_original_as_baseline)
+    mmm_window_set_baseline (self);
+  /* Replacing reloads every panel; the variant is an unsaved edit of the file. */
+  path = g_strdup (mmm_document_get_path (self->document));
+  mmm_document_take_setup (self->document, &copy, path);
+  mmm_document_set_modified (self->document, TRUE);
+}
+
+static void
+mmm_window_study_action_cb (GSimpleAction *action, GVariant *param, gpointer user_data)
+{
+  mmm_study_window_present_for (MMM_WINDOW (user_data));
+}
+
 static void
 mmm_window_set_baseline_action_cb (GSimpleAction *action, GVariant *param, gpointer user_data)
 {
@@ -288,6 +314,7 @@ static const GActionEntry mmm_window_actions[] = {
   { "live", NULL, NULL, "true", mmm_window_live_action_cb, { 0 } },
   { "set-baseline", mmm_window_set_baseline_action_cb, NULL, NULL, NULL, { 0 } },
   { "clear-baseline", mmm_window_clear_baseline_action_cb, NULL, NULL, NULL, { 0 } },
+  { "study", mmm_window_study_action_cb, NULL, NULL, NULL, { 0 } },
 };
 
 gboolean
@@ -339,6 +366,7 @@ mmm_window_get_baseline (MmmWindow *self)
 MMM_WINDOW_GETTER (MmmDocument, document)
 MMM_WINDOW_GETTER (MmmRunner, runner)
 MMM_WINDOW_GETTER (MmmVehiclePanel, vehicle_panel)
+MMM_WINDOW_GETTER (MmmSidecarPanel, sidecar_panel)
 MMM_WINDOW_GETTER (MmmSimulationPanel, simulation_panel)
 MMM_WINDOW_GETTER (MmmStatusPanel, status_panel)
 MMM_WINDOW_GETTER (MmmKpiPanel, kpi_panel)
@@ -390,7 +418,10 @@ mmm_window_class_init (MmmWindowClass *klass)
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, input_notebook);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, vehicle_tab_label);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, simulation_tab_label);
+  gtk_widget_class_bind_template_child (widget_class, MmmWindow, vehicle_type_combo);
+  gtk_widget_class_bind_template_child (widget_class, MmmWindow, vehicle_stack);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, vehicle_scroller);
+  gtk_widget_class_bind_template_child (widget_class, MmmWindow, sidecar_scroller);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, simulation_scroller);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, result_paned);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, plot_box);
@@ -399,24 +430,23 @@ mmm_window_class_init (MmmWindowClass *klass)
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, recent_menu);
   gtk_widget_class_bind_template_callback (widget_class, mmm_window_recent_activated_cb);
   gtk_widget_class_bind_template_callback (widget_class, mmm_window_delete_event_cb);
+  gtk_widget_class_bind_template_callback (widget_class, mmm_window_vehicle_type_changed_cb);
 }
 
 static void
 mmm_window_compose (MmmWindow *self)
 {
-  self->vehicle_panel = MMM_VEHICLE_PANEL (mmm_vehicle_panel_new (self->document));
   self->simulation_panel = MMM_SIMULATION_PANEL (mmm_simulation_panel_new (self->document));
   self->status_panel = MMM_STATUS_PANEL (mmm_status_panel_new ());
   self->kpi_panel = MMM_KPI_PANEL (mmm_kpi_panel_new ());
   self->plot_panel = MMM_PLOT_PANEL (mmm_plot_panel_new ());
 
-  gtk_container_add (GTK_CONTAINER (self->vehicle_scroller), GTK_WIDGET (self->vehicle_panel));
+  mmm_window_vehicle_compose (self);
   gtk_container_add (GTK_CONTAINER (self->simulation_scroller),
                      GTK_WIDGET (self->simulation_panel));
   gtk_container_add (GTK_CONTAINER (self->kpi_scroller), GTK_WIDGET (self->kpi_panel));
   gtk_box_pack_start (self->plot_box, GTK_WIDGET (self->plot_panel), TRUE, TRUE, 0);
   gtk_box_pack_start (self->status_box, GTK_WIDGET (self->status_panel), FALSE, TRUE, 0);
-  gtk_widget_show (GTK_WIDGET (self->vehicle_panel));
   gtk_widget_show (GTK_WIDGET (self->simulation_panel));
   gtk_widget_show (GTK_WIDGET (self->kpi_panel));
   gtk_widget_show (GTK_WIDGET (self->plot_panel));
@@ -461,5 +491,9 @@ mmm_window_init (MmmWindow *self)
 MmmWindow *
 mmm_window_new (GtkApplication *application)
 {
+  static const char *const study_accels[] = { "<Primary><Shift>d", NULL };
+
+  if (application != NULL)
+    gtk_application_set_accels_for_action (application, "win.study", study_accels);
   return g_object_new (MMM_TYPE_WINDOW, "application", application, NULL);
 }

@@ -10,6 +10,7 @@
 #include "mmm-plot-panel.h"
 #include "mmm-result.h"
 #include "mmm-runner.h"
+#include "mmm-sidecar-panel.h"
 #include "mmm-simulation-panel.h"
 #include "mmm-status-panel.h"
 #include "mmm-vehicle-panel.h"
@@ -33,6 +34,13 @@ void mmm_window_run (MmmWindow *self);
 /* Keeps the current result as the baseline (Ctrl+B). */
 void mmm_window_set_baseline (MmmWindow *self);
 
+/* Makes a copy of variant the current setup (a design study's variant: the
+ * file stays the same, the setup is marked modified). With
+ * set_original_as_baseline, the current result first becomes the baseline,
+ * so the variant's run is compared with the setup it came from. */
+void mmm_window_load_variant (MmmWindow *self, const MmmSetup *variant,
+                              gboolean set_original_as_baseline);
+
 /* Whether edits start runs by themselves (default TRUE). */
 void mmm_window_set_live (MmmWindow *self, gboolean live);
 
@@ -51,6 +59,7 @@ MmmResult *mmm_window_get_baseline (MmmWindow *self);
 MmmDocument *mmm_window_get_document (MmmWindow *self);
 MmmRunner *mmm_window_get_runner (MmmWindow *self);
 MmmVehiclePanel *mmm_window_get_vehicle_panel (MmmWindow *self);
+MmmSidecarPanel *mmm_window_get_sidecar_panel (MmmWindow *self);
 MmmSimulationPanel *mmm_window_get_simulation_panel (MmmWindow *self);
 MmmStatusPanel *mmm_window_get_status_panel (MmmWindow *self);
 MmmKpiPanel *mmm_window_get_kpi_panel (MmmWindow *self);

@@ -36,3 +36,15 @@ void mmm_plot_axes_clip (MmmPlotCanvas *c, const MmmPlotView *view);
 /* Right-margin widths the layout reserves, in points. */
 #define MMM_PLOT_LAYOUT_Y2_PT 74.0
 #define MMM_PLOT_LAYOUT_COLOURBAR_PT 64.0
+
+/* Below this page width (points) the N–Ay diagram is laid out compactly: its two colour bars
+ * lie side by side under the x axis instead of right of the plot, where they would take 128 pt
+ * of a plot only a few hundred points wide (a third of a 1366-px screen). */
+#define MMM_PLOT_LAYOUT_COMPACT_BELOW_PT 720.0
+/* The bottom margin the compact colour bars add: title, bar, ticks and their labels. */
+#define MMM_PLOT_LAYOUT_COMPACT_BARS_PT 48.0
+/* Where the compact bars start below the plot area (under the x axis title). */
+#define MMM_PLOT_LAYOUT_COMPACT_BARS_TOP_PT 58.0
+
+/* Whether a page width pixels wide (style's scale) gets the compact layout. */
+bool mmm_plot_layout_compact (const MmmPlotStyle *style, int width);

@@ -23,6 +23,13 @@ mmm_plot_kind_from_name (const char *name)
   return MMM_PLOT_KIND_COUNT;
 }
 
+bool
+mmm_plot_layout_compact (const MmmPlotStyle *style, int width)
+{
+  double s = style && isfinite (style->scale) && style->scale > 0.0 ? style->scale : 1.0;
+  return width / s < MMM_PLOT_LAYOUT_COMPACT_BELOW_PT;
+}
+
 MmmPlotRect
 mmm_plot_layout_area (MmmPlotKind kind, const MmmPlotDiagram *d, const MmmPlotStyle *style,
                       int width, int height)
@@ -46,8 +53,11 @@ mmm_plot_layout_area (MmmPlotKind kind, const MmmPlotDiagram *d, const MmmPlotSt
             y2 = y2 || (isfinite (d->runs[r].cn_per_nm) && d->runs[r].cn_per_nm > 0.0);
           bars = bars && d->n_runs > 0 && mmm_plot_style_uses_gradient (style, d->n_runs);
         }
+      bool compact = mmm_plot_layout_compact (style, width);
       right = 18.0 + (y2 ? MMM_PLOT_LAYOUT_Y2_PT : 0.0)
-              + (bars ? 2.0 * MMM_PLOT_LAYOUT_COLOURBAR_PT : 0.0);
+              + (bars && !compact ? 2.0 * MMM_PLOT_LAYOUT_COLOURBAR_PT : 0.0);
+      if (bars && compact)
+        bottom += MMM_PLOT_LAYOUT_COMPACT_BARS_PT;
     }
   MmmPlotRect r = { left * s, top * s, width - (left + right) * s, height - (top + bottom) * s };
   /* A page too small for the margins still gets a usable (if tiny) area. */

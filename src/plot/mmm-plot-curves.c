@@ -4,7 +4,8 @@
 #include "mmm-plot-xy.h"
 
 static MmmPlotXy
-mmm_plot_curves_xy (const MmmPlotCurves *curves, char *x_label, char *y_label, size_t size)
+mmm_plot_curves_xy (const MmmPlotCurves *curves, const MmmPlotStrings *t, char *x_label,
+                    char *y_label, size_t size)
 {
   /* Axis titles come as plain text from the caller; the frame takes markup. */
   char *x = g_markup_escape_text (curves && curves->x_label ? curves->x_label : "x", -1);
@@ -21,8 +22,8 @@ mmm_plot_curves_xy (const MmmPlotCurves *curves, char *x_label, char *y_label, s
     .title = curves ? curves->title : NULL,
     .detail = curves ? curves->subtitle : NULL,
     .include_zero = true,
-    .empty_message = "No curves to plot",
-    .empty_detail = "No series has two finite points.",
+    .empty_message = t->curves_empty,
+    .empty_detail = t->curves_empty_detail,
   };
 }
 
@@ -30,7 +31,7 @@ void
 mmm_plot_curves_autoscale (const MmmPlotCurves *curves, MmmPlotView *view)
 {
   char xl[256], yl[256];
-  MmmPlotXy xy = mmm_plot_curves_xy (curves, xl, yl, sizeof xl);
+  MmmPlotXy xy = mmm_plot_curves_xy (curves, mmm_plot_strings_english (), xl, yl, sizeof xl);
   mmm_plot_xy_autoscale (&xy, view);
 }
 
@@ -39,10 +40,10 @@ mmm_plot_draw_curves (const MmmPlotCurves *curves, const MmmPlotView *view,
                       const MmmPlotStyle *style, cairo_t *cr, int width, int height)
 {
   char xl[256], yl[256];
-  MmmPlotXy xy = mmm_plot_curves_xy (curves, xl, yl, sizeof xl);
   MmmPlotStyle storage;
   MmmPlotCanvas c;
   mmm_plot_canvas_init (&c, cr, style, &storage);
+  MmmPlotXy xy = mmm_plot_curves_xy (curves, &c.style->strings, xl, yl, sizeof xl);
   MmmPlotView v = mmm_plot_layout_view (MMM_PLOT_KIND_CURVES, NULL, c.style, view, width, height);
   mmm_plot_xy_draw (&c, &v, &xy, width, height);
   mmm_plot_canvas_clear (&c);

@@ -117,46 +117,71 @@ mmm_plot_legend_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotLe
   return box;
 }
 
+/* The value range a bar of run's δ or β spans; false when there is nothing to draw. */
+static bool
+mmm_plot_colourbar_range (const MmmPlotRun *run, bool delta, double *lo, double *hi)
+{
+  int n = delta ? run->n_delta : run->n_beta;
+  if (n <= 0)
+    return false;
+  *lo = delta ? mmm_plot_run_delta (run, 0) : mmm_plot_run_beta (run, 0);
+  *hi = delta ? mmm_plot_run_delta (run, n - 1) : mmm_plot_run_beta (run, n - 1);
+  if (!isfinite (*lo) || !isfinite (*hi))
+    return false;
+  if (*hi <= *lo)
+    {
+      /* One line (or a degenerate grid): a single colour stripe labelled with its value. */
+      *hi = *lo + 0.5, *lo -= 0.5;
+    }
+  return true;
+}
+
+/* Stripe i spans [f0, f1] of the bar (0 = lo, 1 = hi), between midpoints of neighbouring
+ * values so uneven grids show as they are; false for a value that is not finite. */
+static bool
+mmm_plot_colourbar_stripe (const MmmPlotRun *run, bool delta, int i, double lo, double hi,
+                           double *f0, double *f1, MmmPlotRgb *colour)
+{
+  int n = delta ? run->n_delta : run->n_beta;
+  double v = delta ? mmm_plot_run_delta (run, i) : mmm_plot_run_beta (run, i);
+  double v_prev
+      = i > 0 ? (delta ? mmm_plot_run_delta (run, i - 1) : mmm_plot_run_beta (run, i - 1)) : lo;
+  double v_next = i < n - 1
+                      ? (delta ? mmm_plot_run_delta (run, i + 1) : mmm_plot_run_beta (run, i + 1))
+                      : hi;
+  if (!isfinite (v))
+    return false;
+  double a0 = i > 0 ? 0.5 * (v_prev + v) : lo;
+  double a1 = i < n - 1 ? 0.5 * (v + v_next) : hi;
+  double t = (v - lo) / (hi - lo);
+  *f0 = (a0 - lo) / (hi - lo);
+  *f1 = (a1 - lo) / (hi - lo);
+  *colour = delta ? mmm_plot_colour_iso_delta (t) : mmm_plot_colour_iso_beta (t);
+  return true;
+}
+
 void
 mmm_plot_colourbar_draw (MmmPlotCanvas *c, MmmPlotRect rect, const char *title,
                          const MmmPlotRun *run, bool delta)
 {
+  double lo, hi;
+  if (!mmm_plot_colourbar_range (run, delta, &lo, &hi))
+    return;
   int n = delta ? run->n_delta : run->n_beta;
-  if (n <= 0)
-    return;
-  double lo = delta ? mmm_plot_run_delta (run, 0) : mmm_plot_run_beta (run, 0);
-  double hi = delta ? mmm_plot_run_delta (run, n - 1) : mmm_plot_run_beta (run, n - 1);
-  if (!isfinite (lo) || !isfinite (hi))
-    return;
-  if (hi <= lo)
-    {
-      /* One line (or a degenerate grid): a single colour stripe labelled with its value. */
-      hi = lo + 0.5, lo -= 0.5;
-    }
   cairo_t *cr = c->cr;
   double s = c->s;
   cairo_save (cr);
   mmm_plot_canvas_text (c, title, true, c->style->tick_font_pt, true, rect.x + 0.5 * rect.width,
                         rect.y - 6.0 * s, 0.5, 1.0, c->style->foreground, false);
-
-  /* Stripes between midpoints of neighbouring values, so uneven grids show as they are. */
   for (int i = 0; i < n; i++)
     {
-      double v = delta ? mmm_plot_run_delta (run, i) : mmm_plot_run_beta (run, i);
-      double v_prev
-          = i > 0 ? (delta ? mmm_plot_run_delta (run, i - 1) : mmm_plot_run_beta (run, i - 1)) : lo;
-      double v_next
-          = i < n - 1 ? (delta ? mmm_plot_run_delta (run, i + 1) : mmm_plot_run_beta (run, i + 1))
-                      : hi;
-      if (!isfinite (v))
+      double f0, f1;
+      MmmPlotRgb colour;
+      if (!mmm_plot_colourbar_stripe (run, delta, i, lo, hi, &f0, &f1, &colour))
         continue;
-      double a0 = i > 0 ? 0.5 * (v_prev + v) : lo;
-      double a1 = i < n - 1 ? 0.5 * (v + v_next) : hi;
-      double t = (v - lo) / (hi - lo);
-      double y0 = rect.y + rect.height * (1.0 - (a1 - lo) / (hi - lo));
-      double y1 = rect.y + rect.height * (1.0 - (a0 - lo) / (hi - lo));
-      mmm_plot_canvas_rgb (c, delta ? mmm_plot_colour_iso_delta (t) : mmm_plot_colour_iso_beta (t),
-                           1.0);
+      double y0 = rect.y + rect.height * (1.0 - f1);
+      double y1 = rect.y + rect.height * (1.0 - f0);
+      mmm_plot_canvas_rgb (c, colour, 1.0);
       /* Overlap by a fraction of a pixel so antialiasing leaves no seams. */
       cairo_rectangle (cr, rect.x, y0 - 0.3, rect.width, y1 - y0 + 0.6);
       cairo_fill (cr);
@@ -178,6 +203,51 @@ mmm_plot_colourbar_draw (MmmPlotCanvas *c, MmmPlotRect rect, const char *title,
       mmm_plot_canvas_text (c, buf, false, c->style->tick_font_pt, false,
                             rect.x + rect.width + 6.0 * s, y, 0.0, 0.5, c->style->foreground,
                             false);
+    }
+  cairo_restore (cr);
+}
+
+void
+mmm_plot_colourbar_draw_horizontal (MmmPlotCanvas *c, MmmPlotRect rect, const char *title,
+                                    const MmmPlotRun *run, bool delta)
+{
+  double lo, hi;
+  if (!mmm_plot_colourbar_range (run, delta, &lo, &hi))
+    return;
+  int n = delta ? run->n_delta : run->n_beta;
+  cairo_t *cr = c->cr;
+  double s = c->s;
+  cairo_save (cr);
+  mmm_plot_canvas_text (c, title, true, c->style->tick_font_pt, true, rect.x, rect.y - 4.0 * s,
+                        0.0, 1.0, c->style->foreground, false);
+  for (int i = 0; i < n; i++)
+    {
+      double f0, f1;
+      MmmPlotRgb colour;
+      if (!mmm_plot_colourbar_stripe (run, delta, i, lo, hi, &f0, &f1, &colour))
+        continue;
+      double x0 = rect.x + rect.width * f0, x1 = rect.x + rect.width * f1;
+      mmm_plot_canvas_rgb (c, colour, 1.0);
+      cairo_rectangle (cr, x0 - 0.3, rect.y, x1 - x0 + 0.6, rect.height);
+      cairo_fill (cr);
+    }
+  cairo_set_line_width (cr, 1.0 * s);
+  mmm_plot_canvas_rgb (c, c->style->foreground, 1.0);
+  cairo_rectangle (cr, rect.x, rect.y, rect.width, rect.height);
+  cairo_stroke (cr);
+
+  /* Tick labels are wider than tall: fewer of them than on an upright bar. */
+  double step = mmm_plot_nice_step (hi - lo, (int)fmax (2.0, rect.width / (28.0 * s)));
+  char buf[64];
+  for (double v = ceil (lo / step - 1e-6) * step; v <= hi + 1e-6 * step; v += step)
+    {
+      double x = rect.x + rect.width * (v - lo) / (hi - lo);
+      cairo_move_to (cr, x, rect.y + rect.height);
+      cairo_line_to (cr, x, rect.y + rect.height + 4.0 * s);
+      cairo_stroke (cr);
+      mmm_plot_format_tick (v, step, buf, sizeof buf);
+      mmm_plot_canvas_text (c, buf, false, c->style->tick_font_pt, false, x,
+                            rect.y + rect.height + 5.0 * s, 0.5, 0.0, c->style->foreground, false);
     }
   cairo_restore (cr);
 }

@@ -37,3 +37,8 @@ MmmPlotRect mmm_plot_legend_draw (MmmPlotCanvas *c, const MmmPlotView *view,
  * lowest at the bottom, ticked at nice values on its right, title (markup) above. */
 void mmm_plot_colourbar_draw (MmmPlotCanvas *c, MmmPlotRect rect, const char *title,
                               const MmmPlotRun *run, bool delta);
+
+/* The same bar lying in rect (compact layout): lowest on the left, ticked below, title (markup)
+ * above its left end. */
+void mmm_plot_colourbar_draw_horizontal (MmmPlotCanvas *c, MmmPlotRect rect, const char *title,
+                                         const MmmPlotRun *run, bool delta);

@@ -93,7 +93,8 @@ mmm_plot_mmd_place_label (MmmPlotCanvas *c, const MmmPlotView *v, const char *te
 }
 
 static void
-mmm_plot_mmd_default_label (const MmmPlotRun *run, int m, char *buf, size_t size)
+mmm_plot_mmd_default_label (const MmmPlotStrings *t, const MmmPlotRun *run, int m, char *buf,
+                            size_t size)
 {
   const MmmPlotMarker *mk = &run->markers[m];
   char v[48];
@@ -102,15 +103,15 @@ mmm_plot_mmd_default_label (const MmmPlotRun *run, int m, char *buf, size_t size
   else if (m == MMM_PLOT_KPI_LIMIT || m == MMM_PLOT_KPI_MAX_STEADY)
     {
       mmm_plot_format_fixed (mk->ay_g, 2, v, sizeof v);
-      snprintf (buf, size, "%s %s g", mmm_plot_kpi_name (m), v);
+      snprintf (buf, size, "%s %s g", t->kpi_names[m], v);
     }
   else if (m == MMM_PLOT_KPI_MAX_N || m == MMM_PLOT_KPI_MIN_N)
     {
       mmm_plot_format_fixed (mk->n_nm, 0, v, sizeof v);
-      snprintf (buf, size, "%s %s N·m", mmm_plot_kpi_name (m), v);
+      snprintf (buf, size, "%s %s N·m", t->kpi_names[m], v);
     }
   else
-    snprintf (buf, size, "%s", mmm_plot_kpi_name (m));
+    snprintf (buf, size, "%s", t->kpi_names[m]);
 }
 
 static void
@@ -161,7 +162,7 @@ mmm_plot_mmd_draw_markers (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmP
       mmm_plot_view_to_pixel (v, mk->ay_g, mk->n_nm, &px, &py);
       if (!mmm_plot_view_contains (v, px, py))
         continue;
-      mmm_plot_mmd_default_label (run, m, text, sizeof text);
+      mmm_plot_mmd_default_label (&c->style->strings, run, m, text, sizeof text);
       if (n_placed < 2 * MMM_PLOT_KPI_COUNT)
         mmm_plot_mmd_place_label (c, v, text, px, py, placed, &n_placed);
     }
@@ -174,8 +175,12 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
   if (n_runs == 0)
     return;
   bool gradient = mmm_plot_style_uses_gradient (c->style, n_runs);
+  const MmmPlotStrings *t = &c->style->strings;
+  /* A narrow plot (the compact layout's) has its colour bars for the ranges: the legend
+   * names the line families only, so it does not cover half the data. */
+  bool terse = v->area.width < 420.0 * c->s;
   MmmPlotLegendItem items[32];
-  char texts[32][160];
+  char texts[32][256]; /* room for translations in a 3-byte UTF-8 script */
   int n = 0;
   const MmmPlotRun *run0 = &d->runs[0];
   double w = c->style->iso_line_pt;
@@ -189,14 +194,18 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
           double major = mmm_plot_mmd_major_step (mmm_plot_run_delta (run0, 0),
                                                   mmm_plot_run_delta (run0, run0->n_delta - 1),
                                                   run0->n_delta);
-          char every[64] = "";
+          char every[128] = "";
           if (major > 0.0)
             {
               char step[32];
               mmm_plot_format_tick (major, major, step, sizeof step);
-              snprintf (every, sizeof every, ", bold every %s°", step);
+              snprintf (every, sizeof every, ", %s %s°", t->legend_bold_every, step);
             }
-          snprintf (texts[n], sizeof texts[n], "iso-δ (steer), %s° … %s°%s", lo, hi, every);
+          if (terse)
+            snprintf (texts[n], sizeof texts[n], "%s", t->legend_iso_delta);
+          else
+            snprintf (texts[n], sizeof texts[n], "%s, %s° … %s°%s", t->legend_iso_delta, lo, hi,
+                      every);
           items[n] = (MmmPlotLegendItem){
             MMM_PLOT_SWATCH_GRADIENT_DELTA, texts[n], { 0, 0, 0 }, 0, w, 1, 0
           };
@@ -209,14 +218,18 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
           double major
               = mmm_plot_mmd_major_step (mmm_plot_run_beta (run0, 0),
                                          mmm_plot_run_beta (run0, run0->n_beta - 1), run0->n_beta);
-          char every[64] = "";
+          char every[128] = "";
           if (major > 0.0)
             {
               char step[32];
               mmm_plot_format_tick (major, major, step, sizeof step);
-              snprintf (every, sizeof every, ", bold every %s°", step);
+              snprintf (every, sizeof every, ", %s %s°", t->legend_bold_every, step);
             }
-          snprintf (texts[n], sizeof texts[n], "iso-β (body slip), %s° … %s°%s", lo, hi, every);
+          if (terse)
+            snprintf (texts[n], sizeof texts[n], "%s", t->legend_iso_beta);
+          else
+            snprintf (texts[n], sizeof texts[n], "%s, %s° … %s°%s", t->legend_iso_beta, lo, hi,
+                      every);
           items[n] = (MmmPlotLegendItem){
             MMM_PLOT_SWATCH_GRADIENT_BETA, texts[n], { 0, 0, 0 }, 0, w, 1, 0
           };
@@ -229,7 +242,8 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
         {
           const MmmPlotRun *run = &d->runs[r];
           MmmPlotRunStyle rs = mmm_plot_diagram_run_style (d, r);
-          const char *name = run->name ? run->name : (run->setup_name ? run->setup_name : "run");
+          const char *name = run->name ? run->name
+                                       : (run->setup_name ? run->setup_name : t->legend_run);
           char *esc = g_markup_escape_text (name, -1);
           snprintf (texts[n], sizeof texts[n], "%s", esc);
           g_free (esc);
@@ -239,14 +253,14 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
           n++;
         }
       items[n++] = (MmmPlotLegendItem){ MMM_PLOT_SWATCH_LINE,
-                                        "iso-δ (steer)",
+                                        t->legend_iso_delta,
                                         c->style->foreground,
                                         MMM_PLOT_DASH_SOLID,
                                         1.2,
                                         0.95,
                                         0 };
       items[n++] = (MmmPlotLegendItem){ MMM_PLOT_SWATCH_LINE,
-                                        "iso-β (body slip), lighter",
+                                        t->legend_iso_beta_lighter,
                                         c->style->foreground,
                                         MMM_PLOT_DASH_SOLID,
                                         1.0,
@@ -254,7 +268,7 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
                                         0 };
     }
   items[n++] = (MmmPlotLegendItem){ MMM_PLOT_SWATCH_LINE,
-                                    "<i>N</i> = 0: steady state",
+                                    t->legend_steady_state,
                                     c->style->zero_line,
                                     MMM_PLOT_DASH_SOLID,
                                     c->style->zero_line_pt,
@@ -267,7 +281,7 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
       for (int st = MMM_PLOT_NODE_VALID + 1; st < MMM_PLOT_NODE_STATUS_COUNT; st++)
         if (counts[st] > 0)
           {
-            snprintf (texts[n], sizeof texts[n], "%s (%ld)", mmm_plot_mmd_status_name (st),
+            snprintf (texts[n], sizeof texts[n], "%s (%ld)", t->status_names[st],
                       counts[st]);
             items[n] = (MmmPlotLegendItem){
               MMM_PLOT_SWATCH_MARK,         texts[n], c->style->invalid, 0, 6.0, 1.0,

@@ -10,13 +10,6 @@
 #include "mmm-plot-legend.h"
 #include "mmm-plot-mmd-private.h"
 
-#define MMM_PLOT_MMD_X_LABEL "Lateral acceleration <i>A</i><sub>y</sub> (g)"
-#define MMM_PLOT_MMD_Y_LABEL "Yaw moment <i>N</i> (N·m)"
-#define MMM_PLOT_MMD_Y2_LABEL "Yaw moment coefficient <i>C</i><sub>N</sub>"
-
-static const char *const mmm_plot_kpi_names[MMM_PLOT_KPI_COUNT] = {
-  "Origin", "Limit", "Max steady state", "Max N", "Min N",
-};
 
 /* Shapes, so markers differ in shape as well as position. */
 static const MmmPlotMark mmm_plot_kpi_marks[MMM_PLOT_KPI_COUNT] = {
@@ -31,17 +24,11 @@ static const MmmPlotMark mmm_plot_status_marks[MMM_PLOT_NODE_STATUS_COUNT] = {
   MMM_PLOT_MARK_TRIANGLE_UP,
 };
 
-static const char *const mmm_plot_status_names[MMM_PLOT_NODE_STATUS_COUNT] = {
-  "valid",
-  "not converged",
-  "wheel lifted",
-  "rollover",
-};
 
 const char *
 mmm_plot_kpi_name (MmmPlotKpi kpi)
 {
-  return kpi >= 0 && kpi < MMM_PLOT_KPI_COUNT ? mmm_plot_kpi_names[kpi] : "";
+  return kpi >= 0 && kpi < MMM_PLOT_KPI_COUNT ? mmm_plot_strings_english ()->kpi_names[kpi] : "";
 }
 
 int
@@ -86,7 +73,9 @@ mmm_plot_mmd_status_mark (int status)
 const char *
 mmm_plot_mmd_status_name (int status)
 {
-  return status >= 0 && status < MMM_PLOT_NODE_STATUS_COUNT ? mmm_plot_status_names[status] : "";
+  return status >= 0 && status < MMM_PLOT_NODE_STATUS_COUNT
+             ? mmm_plot_strings_english ()->status_names[status]
+             : "";
 }
 
 MmmPlotMark
@@ -301,10 +290,11 @@ mmm_plot_draw_mmd_frame (const MmmPlotDiagram *d, const MmmPlotView *view,
   int n_runs = mmm_plot_mmd_n_runs (d);
   const MmmPlotRun *run0 = n_runs > 0 ? &d->runs[0] : NULL;
   double k = run0 && isfinite (run0->cn_per_nm) && run0->cn_per_nm > 0.0 ? run0->cn_per_nm : 0.0;
+  const MmmPlotStrings *t = &c.style->strings;
   MmmPlotAxesSpec spec = {
-    .x_label = MMM_PLOT_MMD_X_LABEL,
-    .y_label = MMM_PLOT_MMD_Y_LABEL,
-    .y2_label = k > 0.0 ? MMM_PLOT_MMD_Y2_LABEL : NULL,
+    .x_label = t->mmd_x_label,
+    .y_label = t->mmd_y_label,
+    .y2_label = k > 0.0 ? t->mmd_y2_label : NULL,
     .y2_per_y = k,
   };
   mmm_plot_axes_draw (&c, &v, &spec, width, height);
@@ -313,18 +303,18 @@ mmm_plot_draw_mmd_frame (const MmmPlotDiagram *d, const MmmPlotView *view,
   if (d && d->title)
     snprintf (title, sizeof title, "%s", d->title);
   else if (run0 && run0->setup_name)
-    snprintf (title, sizeof title, "Yaw moment diagram — %s", run0->setup_name);
+    snprintf (title, sizeof title, "%s — %s", t->mmd_title, run0->setup_name);
   else
-    snprintf (title, sizeof title, "Yaw moment diagram");
+    snprintf (title, sizeof title, "%s", t->mmd_title);
   bool same_speed = true;
   for (int r = 1; r < n_runs; r++)
     same_speed = same_speed && fabs (d->runs[r].speed_mps - run0->speed_mps) < 1e-6;
   if (run0 && same_speed && isfinite (run0->speed_mps))
-    snprintf (detail, sizeof detail, "%.0f km/h%s%s · constant speed, free rolling%s",
-              run0->speed_mps * 3.6, run0->date ? " · " : "", run0->date ? run0->date : "",
-              n_runs > 1 ? " · overlay" : "");
+    snprintf (detail, sizeof detail, "%.0f %s%s%s · %s%s%s", run0->speed_mps * 3.6,
+              t->speed_unit, run0->date ? " · " : "", run0->date ? run0->date : "",
+              t->mmd_subtitle, n_runs > 1 ? " · " : "", n_runs > 1 ? t->overlay : "");
   else
-    snprintf (detail, sizeof detail, "%d runs · constant speed, free rolling", n_runs);
+    snprintf (detail, sizeof detail, "%d %s · %s", n_runs, t->runs, t->mmd_subtitle);
   mmm_plot_axes_draw_title (&c, &v, title, run0 ? detail : NULL);
 
   /* Colour bars only beside lines: a message alone needs no key. */
@@ -332,11 +322,27 @@ mmm_plot_draw_mmd_frame (const MmmPlotDiagram *d, const MmmPlotView *view,
       && mmm_plot_mmd_run_has_grid (run0) && mmm_plot_diagram_count_usable (d) >= 2)
     {
       double s = c.s;
-      double x = v.area.x + v.area.width + (k > 0.0 ? MMM_PLOT_LAYOUT_Y2_PT * s : 0.0) + 14.0 * s;
-      MmmPlotRect bar = { x, v.area.y + 24.0 * s, 13.0 * s, v.area.height - 24.0 * s };
-      mmm_plot_colourbar_draw (&c, bar, "δ (°)", run0, true);
-      bar.x += MMM_PLOT_LAYOUT_COLOURBAR_PT * s;
-      mmm_plot_colourbar_draw (&c, bar, "β (°)", run0, false);
+      if (mmm_plot_layout_compact (c.style, width))
+        {
+          /* Side by side under the x axis, each half the plot's width. */
+          double gap = 18.0 * s, w = 0.5 * (v.area.width - gap);
+          MmmPlotRect bar = { v.area.x,
+                              v.area.y + v.area.height
+                                  + (MMM_PLOT_LAYOUT_COMPACT_BARS_TOP_PT + 16.0) * s,
+                              w, 9.0 * s };
+          mmm_plot_colourbar_draw_horizontal (&c, bar, t->colourbar_delta, run0, true);
+          bar.x += w + gap;
+          mmm_plot_colourbar_draw_horizontal (&c, bar, t->colourbar_beta, run0, false);
+        }
+      else
+        {
+          double x = v.area.x + v.area.width + (k > 0.0 ? MMM_PLOT_LAYOUT_Y2_PT * s : 0.0)
+                     + 14.0 * s;
+          MmmPlotRect bar = { x, v.area.y + 24.0 * s, 13.0 * s, v.area.height - 24.0 * s };
+          mmm_plot_colourbar_draw (&c, bar, t->colourbar_delta, run0, true);
+          bar.x += MMM_PLOT_LAYOUT_COLOURBAR_PT * s;
+          mmm_plot_colourbar_draw (&c, bar, t->colourbar_beta, run0, false);
+        }
     }
   mmm_plot_canvas_clear (&c);
 }
@@ -357,9 +363,9 @@ mmm_plot_draw_mmd_data (const MmmPlotDiagram *d, const MmmPlotView *view, const 
   mmm_plot_axes_clip (&c, &v);
   if (usable < 2)
     {
-      mmm_plot_axes_draw_message (&c, &v, "No valid points to plot",
-                                  usable == 1 ? "Only one grid point converged: lines need two."
-                                              : "The run has no converged grid points.");
+      mmm_plot_axes_draw_message (&c, &v, c.style->strings.mmd_empty,
+                                  usable == 1 ? c.style->strings.mmd_empty_one_point
+                                              : c.style->strings.mmd_empty_no_point);
       cairo_restore (cr);
       mmm_plot_canvas_clear (&c);
       return;

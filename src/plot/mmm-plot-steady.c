@@ -85,48 +85,43 @@ mmm_plot_steady_series_init (MmmPlotSteadySeries *ss, MmmPlotKind kind, const Mm
 
 static MmmPlotXy
 mmm_plot_steady_xy (MmmPlotKind kind, const MmmPlotDiagram *d, const MmmPlotSteadySeries *ss,
-                    char *title, char *detail, size_t size)
+                    const MmmPlotStrings *t, char *title, char *detail, size_t size)
 {
-  static const char *const names[] = { "Stability index", "Steer", "Body slip" };
-  static const char *const y_labels[] = {
-    "Stability index SI = ∂<i>C</i><sub>N</sub>/∂(<i>A</i><sub>y</sub>/g) (1/g)",
-    "Steer <i>δ</i> (°)",
-    "Body slip <i>β</i> (°)",
-  };
   int i = kind == MMM_PLOT_KIND_SI ? 0 : (kind == MMM_PLOT_KIND_DELTA ? 1 : 2);
   const MmmPlotRun *run0 = d && d->runs && d->n_runs > 0 ? &d->runs[0] : NULL;
   if (d && d->title)
     snprintf (title, size, "%s", d->title);
   else if (run0 && run0->setup_name)
-    snprintf (title, size, "%s vs steady-state Ay — %s", names[i], run0->setup_name);
+    snprintf (title, size, "%s — %s", t->steady_titles[i], run0->setup_name);
   else
-    snprintf (title, size, "%s vs steady-state Ay", names[i]);
+    snprintf (title, size, "%s", t->steady_titles[i]);
   bool same_speed = true;
   for (int r = 1; run0 && r < d->n_runs; r++)
     same_speed = same_speed && fabs (d->runs[r].speed_mps - run0->speed_mps) < 1e-6;
   if (run0 && same_speed && isfinite (run0->speed_mps))
-    snprintf (detail, size, "%.0f km/h%s%s · steady state (N = 0)%s", run0->speed_mps * 3.6,
-              run0->date ? " · " : "", run0->date ? run0->date : "",
-              kind == MMM_PLOT_KIND_SI ? " · negative is stable" : "");
+    snprintf (detail, size, "%.0f %s%s%s · %s%s%s", run0->speed_mps * 3.6, t->speed_unit,
+              run0->date ? " · " : "", run0->date ? run0->date : "", t->steady_subtitle,
+              kind == MMM_PLOT_KIND_SI ? " · " : "",
+              kind == MMM_PLOT_KIND_SI ? t->si_negative_is_stable : "");
   else
-    snprintf (detail, size, "%d runs · steady state (N = 0)%s", d ? d->n_runs : 0,
-              kind == MMM_PLOT_KIND_SI ? " · negative is stable" : "");
+    snprintf (detail, size, "%d %s · %s%s%s", d ? d->n_runs : 0, t->runs, t->steady_subtitle,
+              kind == MMM_PLOT_KIND_SI ? " · " : "",
+              kind == MMM_PLOT_KIND_SI ? t->si_negative_is_stable : "");
   bool si = kind == MMM_PLOT_KIND_SI;
   return (MmmPlotXy){
     .series = ss->series,
     .n_series = ss->n,
     .styles = ss->styles,
-    .axes = { .x_label = "Steady-state lateral acceleration <i>A</i><sub>y</sub> (g)",
-              .y_label = y_labels[i] },
+    .axes = { .x_label = t->steady_x_label, .y_label = t->steady_y_labels[i] },
     .title = title,
     .detail = run0 ? detail : NULL,
     .include_zero = true,
     .shade_positive = si,
-    .positive_label = si ? "unstable (SI > 0)" : NULL,
-    .negative_label = si ? "stable (SI < 0)" : NULL,
+    .positive_label = si ? t->si_unstable : NULL,
+    .negative_label = si ? t->si_stable : NULL,
     .end_marks = true,
-    .empty_message = "No steady-state line to plot",
-    .empty_detail = "The run has fewer than two solved steady-state points.",
+    .empty_message = t->steady_empty,
+    .empty_detail = t->steady_empty_detail,
   };
 }
 
@@ -146,7 +141,9 @@ mmm_plot_steady_autoscale (MmmPlotKind kind, const MmmPlotDiagram *d, MmmPlotVie
       mmm_plot_view_autoscale (view, NAN, NAN, NAN, NAN, 0.0);
       return;
     }
-  MmmPlotXy xy = mmm_plot_steady_xy (kind, d, &ss, title, detail, sizeof title);
+  /* The scale does not depend on the texts. */
+  MmmPlotXy xy = mmm_plot_steady_xy (kind, d, &ss, mmm_plot_strings_english (), title, detail,
+                                     sizeof title);
   mmm_plot_xy_autoscale (&xy, view);
   mmm_plot_steady_series_clear (&ss);
 }
@@ -163,7 +160,8 @@ mmm_plot_draw_steady (MmmPlotKind kind, const MmmPlotDiagram *d, const MmmPlotVi
   char title[256], detail[256];
   if (!mmm_plot_steady_kind_ok (kind) || !mmm_plot_steady_series_init (&ss, kind, d))
     kind = MMM_PLOT_KIND_SI, ss = (MmmPlotSteadySeries){ 0 };
-  MmmPlotXy xy = mmm_plot_steady_xy (kind, d, &ss, title, detail, sizeof title);
+  MmmPlotXy xy = mmm_plot_steady_xy (kind, d, &ss, &c.style->strings, title, detail,
+                                     sizeof title);
   mmm_plot_xy_draw (&c, &v, &xy, width, height);
   mmm_plot_steady_series_clear (&ss);
   mmm_plot_canvas_clear (&c);

@@ -3,6 +3,53 @@
 
 #include <math.h>
 
+static const MmmPlotStrings mmm_plot_strings_en = {
+  .mmd_title = "Yaw moment diagram",
+  .mmd_x_label = "Lateral acceleration <i>A</i><sub>y</sub> (g)",
+  .mmd_y_label = "Yaw moment <i>N</i> (N·m)",
+  .mmd_y2_label = "Yaw moment coefficient <i>C</i><sub>N</sub>",
+  .mmd_subtitle = "constant speed, free rolling",
+  .overlay = "overlay",
+  .runs = "runs",
+  .speed_unit = "km/h",
+  .colourbar_delta = "δ (°)",
+  .colourbar_beta = "β (°)",
+  .legend_iso_delta = "iso-δ (steer)",
+  .legend_iso_beta = "iso-β (body slip)",
+  .legend_iso_beta_lighter = "iso-β (body slip), lighter",
+  .legend_bold_every = "bold every",
+  .legend_steady_state = "<i>N</i> = 0: steady state",
+  .legend_run = "run",
+  .status_names = { "valid", "not converged", "wheel lifted", "rollover" },
+  .kpi_names = { "Origin", "Limit", "Max steady state", "Max N", "Min N" },
+  .mmd_empty = "No valid points to plot",
+  .mmd_empty_one_point = "Only one grid point converged: lines need two.",
+  .mmd_empty_no_point = "The run has no converged grid points.",
+  .steady_titles = { "Stability index vs steady-state Ay", "Steer vs steady-state Ay",
+                     "Body slip vs steady-state Ay" },
+  .steady_y_labels = {
+    "Stability index SI = ∂<i>C</i><sub>N</sub>/∂(<i>A</i><sub>y</sub>/g) (1/g)",
+    "Steer <i>δ</i> (°)",
+    "Body slip <i>β</i> (°)",
+  },
+  .steady_x_label = "Steady-state lateral acceleration <i>A</i><sub>y</sub> (g)",
+  .steady_subtitle = "steady state (N = 0)",
+  .si_negative_is_stable = "negative is stable",
+  .si_unstable = "unstable (SI > 0)",
+  .si_stable = "stable (SI < 0)",
+  .steady_empty = "No steady-state line to plot",
+  .steady_empty_detail = "The run has fewer than two solved steady-state points.",
+  .curves_empty = "No curves to plot",
+  .curves_empty_detail = "No series has two finite points.",
+  .nothing_to_plot = "Nothing to plot",
+};
+
+const MmmPlotStrings *
+mmm_plot_strings_english (void)
+{
+  return &mmm_plot_strings_en;
+}
+
 void
 mmm_plot_style_init (MmmPlotStyle *style)
 {
@@ -31,6 +78,7 @@ mmm_plot_style_init (MmmPlotStyle *style)
     .show_iso_beta = true,
     .show_invalid = true,
     .show_markers = true,
+    .strings = mmm_plot_strings_en,
   };
 }
 

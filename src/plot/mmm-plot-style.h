@@ -18,6 +18,55 @@ typedef enum
   MMM_PLOT_COLOURING_RUN,      /* each run in its own colour and dash, iso-β lighter */
 } MmmPlotColouring;
 
+/* Every user-visible text the renderers draw, so a GUI can pass its
+ * translations (the plot library has no gettext). All borrowed, never NULL;
+ * Pango markup where said. No field is a printf format: numbers are placed
+ * by the renderer, so a translation cannot break a format string. */
+typedef struct
+{
+  /* N–Ay diagram */
+  const char *mmd_title;            /* "Yaw moment diagram"; " — <setup>" is appended */
+  const char *mmd_x_label;          /* markup */
+  const char *mmd_y_label;          /* markup */
+  const char *mmd_y2_label;         /* markup: the C_N axis */
+  const char *mmd_subtitle;         /* "constant speed, free rolling", after the speed */
+  const char *overlay;              /* "overlay", appended when runs are overlaid */
+  const char *runs;                 /* "runs", after their count when speeds differ */
+  const char *speed_unit;           /* "km/h" */
+  const char *colourbar_delta;      /* "δ (°)" */
+  const char *colourbar_beta;       /* "β (°)" */
+  const char *legend_iso_delta;     /* "iso-δ (steer)" */
+  const char *legend_iso_beta;      /* "iso-β (body slip)" */
+  const char *legend_iso_beta_lighter; /* overlays: "iso-β (body slip), lighter" */
+  const char *legend_bold_every;    /* "bold every", before the step in degrees */
+  const char *legend_steady_state;  /* markup: "<i>N</i> = 0: steady state" */
+  const char *legend_run;           /* a run without a name */
+  const char *status_names[MMM_PLOT_NODE_STATUS_COUNT]; /* "valid", "not converged", ... */
+  const char *kpi_names[MMM_PLOT_KPI_COUNT];            /* "Origin", "Limit", ... */
+  const char *mmd_empty;            /* "No valid points to plot" */
+  const char *mmd_empty_one_point;  /* why: a single converged point */
+  const char *mmd_empty_no_point;   /* why: none converged */
+
+  /* Steady-state plots, indexed SI, steer δ, body slip β */
+  const char *steady_titles[3];     /* "Stability index vs steady-state Ay" ... */
+  const char *steady_y_labels[3];   /* markup */
+  const char *steady_x_label;       /* markup */
+  const char *steady_subtitle;      /* "steady state (N = 0)", after the speed */
+  const char *si_negative_is_stable;
+  const char *si_unstable;          /* shading label "unstable (SI > 0)" */
+  const char *si_stable;
+  const char *steady_empty;
+  const char *steady_empty_detail;
+
+  /* Tyre and other curves */
+  const char *curves_empty;
+  const char *curves_empty_detail;
+  const char *nothing_to_plot;
+} MmmPlotStrings;
+
+/* The English texts (static storage). */
+const MmmPlotStrings *mmm_plot_strings_english (void);
+
 typedef struct
 {
   double scale;            /* device factor on every length below (> 0; 1 for 1280×800) */
@@ -46,6 +95,8 @@ typedef struct
   bool show_iso_beta;   /* iso-β lines */
   bool show_invalid;    /* marks of invalid nodes */
   bool show_markers;    /* KPI markers and their labels */
+
+  MmmPlotStrings strings; /* texts drawn; English by default */
 } MmmPlotStyle;
 
 /* The defaults (scale 1, Sans, everything shown, automatic colouring). */

@@ -35,8 +35,8 @@ mmm_gui_env.set('ASAN_OPTIONS', 'detect_leaks=0:abort_on_error=1')
 mmm_xvfb_args = ['-a', '-s', '-screen 0 1600x1000x24']
 
 if builder_tool.found() and xvfb_run.found()
-  foreach ui : ['window', 'vehicle-panel', 'tyre-editor', 'simulation-panel', 'status-panel',
-                'kpi-panel', 'plot-panel', 'shortcuts']
+  foreach ui : ['window', 'vehicle-panel', 'sidecar-panel', 'tyre-editor', 'simulation-panel', 'status-panel',
+                'kpi-panel', 'plot-panel', 'shortcuts', 'study-window', 'study-param']
     test('ui-' + ui, xvfb_run,
       args: mmm_xvfb_args + [builder_tool.full_path(), 'validate',
                              meson.project_source_root() / 'ui' / ui + '.ui'],
@@ -53,7 +53,7 @@ if appstreamcli.found()
 endif
 
 if xvfb_run.found()
-  test_gui = executable('test-gui', 'test-gui.c',
+  test_gui = executable('test-gui', 'test-gui.c', 'test-gui-sidecar.c',
     dependencies: mmm_app_dep,
   )
   test('gui-window', xvfb_run,
@@ -73,6 +73,15 @@ if xvfb_run.found()
     args: mmm_xvfb_args + [mmm_gui.full_path(), '--setup', 'no-such-setup.yaml',
                            '--screenshot', meson.current_build_dir() / 'never.png'],
     env: mmm_gui_env, suite: 'gui', timeout: 60, should_fail: true)
+
+  # The Study window: a sweep equal to mmm-cli study, cancel, load a variant.
+  test_study = executable('test-study', 'test-study.c',
+    dependencies: mmm_app_dep,
+  )
+  test('gui-study', xvfb_run,
+    args: mmm_xvfb_args + [test_study.full_path()],
+    depends: [test_study, mmm_cli],
+    env: mmm_gui_env, suite: 'gui', timeout: 300)
 
   test_plot_area = executable('test-plot-area', 'test-plot-area.c',
     dependencies: mmm_app_dep,

@@ -15,34 +15,13 @@
 
 #include "mmm-i18n.h"
 #include "mmm-kpi-panel.h"
+#include "mmm-report-pages.h"
 #include "mmm-result-export.h"
 #include "mmm-screenshot.h"
 #include "mmm-window.h"
+#include "test-gui.h"
 
-#define TEST_WIDTH 1366
-#define TEST_HEIGHT 768
-#define TEST_TIMEOUT_S 120
-
-static int test_failures;
-
-#define CHECK(cond, ...)                                                                 \
-  do                                                                                     \
-    {                                                                                    \
-      if (!(cond))                                                                       \
-        {                                                                                \
-          test_failures++;                                                               \
-          g_printerr ("%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);           \
-          g_printerr (__VA_ARGS__);                                                      \
-          g_printerr ("\n");                                                             \
-        }                                                                                \
-    }                                                                                    \
-  while (0)
-
-typedef struct {
-  MmmWindow *window;
-  int results;  /* "result-changed" emissions */
-  int failures; /* "run-failed" emissions */
-} TestState;
+int test_failures;
 
 static void
 test_result_changed_cb (MmmWindow *window, TestState *state)
@@ -71,7 +50,7 @@ test_timeout_cb (gpointer data)
 }
 
 /* Iterates the main loop until *counter exceeds before, or the timeout. */
-static gboolean
+gboolean
 test_wait_for_count (const int *counter, int before, double timeout_s)
 {
   gboolean timed_out = FALSE;
@@ -84,7 +63,7 @@ test_wait_for_count (const int *counter, int before, double timeout_s)
   return !timed_out;
 }
 
-static void
+void
 test_pump (double seconds)
 {
   gboolean done = FALSE;
@@ -94,7 +73,7 @@ test_pump (double seconds)
     g_main_context_iteration (NULL, TRUE);
 }
 
-static cairo_surface_t *
+cairo_surface_t *
 test_render (GtkWidget *widget)
 {
   int w = gtk_widget_get_allocated_width (widget), h = gtk_widget_get_allocated_height (widget);
@@ -108,7 +87,7 @@ test_render (GtkWidget *widget)
 }
 
 /* Fraction of pixels that differ between two renderings of one widget. */
-static double
+double
 test_difference (cairo_surface_t *a, cairo_surface_t *b)
 {
   int w = cairo_image_surface_get_width (a), h = cairo_image_surface_get_height (a);
@@ -128,7 +107,7 @@ test_difference (cairo_surface_t *a, cairo_surface_t *b)
   return (double) differ / ((double) w * h);
 }
 
-static void
+void
 test_save_failure_image (cairo_surface_t *surface, const char *name)
 {
   const char *dir = g_getenv ("MMM_TEST_OUTPUT_DIR");
@@ -221,11 +200,10 @@ test_count_colours (cairo_surface_t *surface, GdkRectangle rect, long *reds, lon
       }
 }
 
-static void
-test_screenshot_shows_diagram (MmmWindow *window)
+void
+test_screenshot_shows_diagram (MmmWindow *window, const char *name)
 {
-  const char *dir = g_getenv ("MMM_TEST_OUTPUT_DIR");
-  g_autofree char *path = g_build_filename (dir != NULL ? dir : ".", "gui-screenshot.png", NULL);
+  g_autofree char *path = test_output_path (name);
   g_autoptr (GError) error = NULL;
   GtkWidget *plot = GTK_WIDGET (mmm_plot_panel_get_area (mmm_window_get_plot_panel (window),
                                                          MMM_PLOT_KIND_MMD));
@@ -252,12 +230,15 @@ test_screenshot_shows_diagram (MmmWindow *window)
   gboolean ok = reds > 200 && greens > 200 && blues > 200;
   CHECK (ok, "plot colours: %ld red, %ld green, %ld blue pixels", reds, greens, blues);
   if (!ok)
-    test_save_failure_image (shot, "gui-screenshot-failed.png");
+    {
+      g_autofree char *failed = g_strconcat ("failed-", name, NULL);
+      test_save_failure_image (shot, failed);
+    }
   cairo_surface_destroy (shot);
 }
 
 
-static char *
+char *
 test_output_path (const char *name)
 {
   const char *dir = g_getenv ("MMM_TEST_OUTPUT_DIR");
@@ -275,7 +256,30 @@ test_file_size (const char *path)
   return length;
 }
 
-/* The visible plot to PNG, SVG and PDF; the result to CSV and JSON. */
+/* The PDF report of the current result: the pages of `mmm-cli report`, counted by pdfinfo. */
+static void
+test_report (MmmWindow *window)
+{
+  g_autoptr (GError) error = NULL;
+  g_autofree char *path = test_output_path ("gui-report.pdf");
+  g_autofree char *info = NULL;
+  const char *argv[] = { "pdfinfo", path, NULL };
+  int status = -1;
+
+  CHECK (g_action_group_get_action_enabled (G_ACTION_GROUP (window), "export-report"),
+         "Export Report disabled with a result");
+  CHECK (mmm_result_export_report (mmm_window_get_result (window), path, &error), "%s",
+         error != NULL ? error->message : "");
+  if (!g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_SEARCH_PATH | G_SPAWN_STDERR_TO_DEV_NULL,
+                     NULL, NULL, &info, NULL, &status, NULL))
+    return; /* no pdfinfo here: the export itself was checked */
+  const char *pages = info != NULL ? strstr (info, "Pages:") : NULL;
+  int n = pages != NULL ? atoi (pages + strlen ("Pages:")) : -1;
+  CHECK (status == 0 && n == MMM_REPORT_PAGES, "the report has %d pages, not %d", n,
+         MMM_REPORT_PAGES);
+}
+
+/* The visible plot to PNG, SVG and PDF; the result to CSV and JSON; the PDF report. */
 static void
 test_exports (MmmWindow *window)
 {
@@ -311,6 +315,7 @@ test_exports (MmmWindow *window)
   g_autofree char *csv = NULL;
   g_file_get_contents (csv_path, &csv, NULL, NULL);
   CHECK (csv != NULL && g_str_has_prefix (csv, "delta_deg,beta_deg,ay_mps2"), "CSV header");
+  test_report (window);
 }
 
 /* A setup with an error is refused whole, with its line and key named. */
@@ -403,7 +408,7 @@ test_main_scenario (TestState *state, const char *setup_path)
          "status %s", mmm_status_panel_get_state (mmm_window_get_status_panel (window)));
 
   /* 2. The screenshot shows the diagram's gradients in the plot area. */
-  test_screenshot_shows_diagram (window);
+  test_screenshot_shows_diagram (window, "gui-screenshot.png");
 
   /* 3. Editing an input (the mass spin button) re-runs and changes the plot. */
   GtkWidget *plot = GTK_WIDGET (mmm_plot_panel_get_area (mmm_window_get_plot_panel (window),
@@ -500,26 +505,8 @@ test_main_scenario (TestState *state, const char *setup_path)
   g_autofree char *new_shot = test_output_path ("gui-screenshot-new.png");
   mmm_screenshot_save (GTK_WIDGET (window), new_shot, NULL);
 
-  /* 9. A sidecar: KPIs for both turn directions, and a grip left differs from right. */
-  g_autofree char *sidecar_path = g_build_filename (g_getenv ("MMM_DATADIR"), "setups",
-                                                    "sidecar.yaml", NULL);
-  g_clear_error (&error);
-  before = state->results;
-  CHECK (mmm_window_load_file (window, sidecar_path, &error), "%s", error ? error->message : "");
-  CHECK (test_wait_for_count (&state->results, before, TEST_TIMEOUT_S), "no sidecar result");
-  MmmResult *sidecar = mmm_window_get_result (window);
-  CHECK (sidecar != NULL && mmm_result_has_sides (sidecar), "sidecar result without sides");
-  if (sidecar != NULL && mmm_result_has_sides (sidecar))
-    {
-      const MmmKpis *left = mmm_result_get_side_kpis (sidecar, MMM_KPI_SIDE_LEFT);
-      const MmmKpis *right = mmm_result_get_side_kpis (sidecar, MMM_KPI_SIDE_RIGHT);
-      CHECK (left->limit.ay_g.available && right->limit.ay_g.available
-                 && left->limit.ay_g.value > 0 && right->limit.ay_g.value < 0,
-             "sidecar grip: left %g, right %g", left->limit.ay_g.value, right->limit.ay_g.value);
-    }
-  test_pump (0.2);
-  g_autofree char *sidecar_shot = test_output_path ("gui-screenshot-sidecar.png");
-  mmm_screenshot_save (GTK_WIDGET (window), sidecar_shot, NULL);
+  /* 9. A sidecar: its own input panel, KPIs for both turn directions. */
+  test_sidecar_scenario (state);
 
   /* 10. Last: the guard before closing (the window is gone afterwards). */
   test_close_guard (state);
@@ -537,6 +524,11 @@ test_locale_scenario (TestState *state, const char *setup_path)
 
   CHECK (strcmp (ready, "Ready") != 0, "\"Ready\" is not translated for %s", language);
   CHECK (strcmp (_("Roll gradient"), "Roll gradient") != 0, "\"Roll gradient\" is not translated");
+  /* The plot's texts (MmmPlotStrings) and the core's reasons (MMM_N_) too. */
+  CHECK (strcmp (_("Yaw moment diagram"), "Yaw moment diagram") != 0,
+         "the plot title is not translated");
+  CHECK (strcmp (_("no valid point on the grid"), "no valid point on the grid") != 0,
+         "a core KPI reason is not translated");
   int before = state->results;
   CHECK (mmm_window_load_file (state->window, setup_path, &error), "%s",
          error ? error->message : "");

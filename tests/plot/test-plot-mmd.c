@@ -1,6 +1,9 @@
 /* The N–Ay renderer into image surfaces: gradients in order, the N = 0 line and the markers
  * where the view transform puts them, nothing outside the plot area, messages for empty
  * data, overlays; and the time of a fine-grid draw. */
+#include <stdint.h>
+#include <stdlib.h>
+
 #include "mmm-test.h"
 
 #include "mmm-plot.h"
@@ -391,6 +394,45 @@ test_pictures (void)
   mmm_plot_synth_clear (&coarse);
 }
 
+/* A page narrower than MMM_PLOT_LAYOUT_COMPACT_BELOW_PT (a third of a 1366-px screen) keeps
+ * its width for the data: the colour bars move under the x axis. */
+static void
+test_compact (void)
+{
+  MmmPlotSynth synth;
+  MMM_CHECK (mmm_plot_synth_init (&synth, 21, 17, 100.0 / 3.6, 1.0));
+  MmmPlotDiagram d = { .runs = &synth.run, .n_runs = 1 };
+  MmmPlotStyle style;
+  mmm_plot_style_init (&style);
+  const int w = 420, h = 640;
+  MmmPlotRect wide = mmm_plot_layout_area (MMM_PLOT_KIND_MMD, &d, &style, 1280, h);
+  MmmPlotRect narrow = mmm_plot_layout_area (MMM_PLOT_KIND_MMD, &d, &style, w, h);
+  /* No colour-bar margin on the right, a taller one at the bottom. */
+  MMM_CHECK_CLOSE (1280 - (wide.x + wide.width) - (w - (narrow.x + narrow.width)), 128.0, 1e-9, 0);
+  MMM_CHECK (narrow.height < wide.height);
+  cairo_surface_t *s = test_surface (w, h);
+  cairo_t *cr = cairo_create (s);
+  MmmPlotView v = test_view_for (&d, &style);
+  mmm_plot_draw_mmd (&d, &v, &style, cr, w, h);
+  cairo_surface_flush (s);
+  test_write_png (s, "test-compact.png");
+  /* Saturated pixels under the x axis title: the bars are there. */
+  long coloured = 0;
+  int stride = cairo_image_surface_get_stride (s);
+  const unsigned char *data = cairo_image_surface_get_data (s);
+  for (int y = (int)(narrow.y + narrow.height + 60.0); y < h; y++)
+    for (int x = 0; x < w; x++)
+      {
+        uint32_t p = *(const uint32_t *)(data + y * stride + 4 * x);
+        int r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, b = p & 0xff;
+        coloured += abs (r - g) > 60 || abs (g - b) > 60 || abs (r - b) > 60;
+      }
+  MMM_CHECK (coloured > 500);
+  cairo_destroy (cr);
+  cairo_surface_destroy (s);
+  mmm_plot_synth_clear (&synth);
+}
+
 /* The target is well under 100 ms on an idle machine (about 40 ms measured). The check takes
  * the best of three and allows 200 ms, so a loaded build machine does not fail the suite while
  * a regression by a factor of several still does. */
@@ -419,6 +461,7 @@ main (void)
   test_empty ();
   test_overlay ();
   test_pictures ();
+  test_compact ();
   test_bench ();
   test_release_fonts ();
   return mmm_test_finish ();
