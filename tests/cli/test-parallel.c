@@ -105,10 +105,23 @@ main (void)
       MmmTestProgress progress = { .caller = pthread_self (), .stop_at = stop };
       MmmRunOptions options = { mmm_test_progress_cb, &progress };
       MmmGrid *grid = (MmmGrid *)&progress; /* must be reset */
-      MMM_CHECK (mmm_cli_parallel_grid_run (&solver, sim, &options, 2, &grid, &error)
-                 == MMM_ERROR_CANCELLED);
-      MMM_CHECK (grid == NULL && error.status == MMM_ERROR_CANCELLED);
-      MMM_CHECK (progress.calls == stop && !progress.off_thread);
+      MmmStatus status = mmm_cli_parallel_grid_run (&solver, sim, &options, 2, &grid, &error);
+      MMM_CHECK (!progress.off_thread);
+      /* How many reports a run makes depends on scheduling: on a loaded
+       * machine the workers may finish every line before the calling thread
+       * wakes, so the first report is also the last. Asking to stop on a
+       * report that never comes cannot cancel; one that comes must. */
+      if (progress.calls < stop)
+        {
+          MMM_CHECK (status == MMM_OK && grid != NULL && progress.last == 1.0);
+          mmm_grid_free (grid);
+        }
+      else
+        {
+          MMM_CHECK (status == MMM_ERROR_CANCELLED);
+          MMM_CHECK (grid == NULL && error.status == MMM_ERROR_CANCELLED);
+          MMM_CHECK (progress.calls == stop);
+        }
     }
 
   /* Bad ranges are the serial run's errors. */
