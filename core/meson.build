@@ -26,6 +26,7 @@ mmm_core_setup_sources = files(
   'mmm-setup-writer.c',
   'mmm-setup-sidecar.c',
   'mmm-setup-path.c',
+  'mmm-edit-distance.c',
   'mmm-roll-springs.c',
   'mmm-study.c',
   'mmm-study-reader.c',

@@ -5,11 +5,11 @@
  *
  * The setup is built in a private copy and only handed to the caller once all
  * of it passed, so nothing is ever half-loaded. */
+#include "mmm-file.h"
 #include "mmm-roll-springs.h"
 #include "mmm-setup-schema.h"
 #include "mmm-setup-yaml.h"
 
-#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -306,44 +306,10 @@ mmm_setup_load_file (const char *path, MmmSetup *setup, MmmError *error)
   memset (setup, 0, sizeof *setup);
   if (strlen (path) >= sizeof setup->path)
     return mmm_error_set (error, MMM_ERROR_IO, NULL, 0, 0, NULL, "path too long: %s", path);
-  FILE *file = fopen (path, "rb");
-  if (file == NULL)
-    return mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "cannot open: %s",
-                          strerror (errno));
-  char *text = NULL;
-  size_t length = 0, capacity = 0;
-  MmmStatus status = MMM_OK;
-  for (;;)
-    {
-      if (length == capacity)
-        {
-          if (capacity >= (size_t)MMM_SETUP_MAX_FILE_BYTES)
-            {
-              status = mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL,
-                                      "file is larger than %ld MiB: not a setup file",
-                                      MMM_SETUP_MAX_FILE_BYTES / (1024 * 1024));
-              break;
-            }
-          capacity = capacity ? 2 * capacity : 16384;
-          char *grown = realloc (text, capacity);
-          if (grown == NULL)
-            {
-              status = mmm_error_set (error, MMM_ERROR_NOMEM, path, 0, 0, NULL, "out of memory");
-              break;
-            }
-          text = grown;
-        }
-      size_t n = fread (text + length, 1, capacity - length, file);
-      length += n;
-      if (n == 0)
-        {
-          if (ferror (file))
-            status = mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "read error: %s",
-                                    strerror (errno));
-          break;
-        }
-    }
-  fclose (file);
+  char *text;
+  unsigned long length;
+  MmmStatus status = mmm_file_read_all (path, MMM_SETUP_MAX_FILE_BYTES, "a setup file", &text,
+                                        &length, error);
 
   if (status == MMM_OK)
     {

@@ -6,49 +6,15 @@
  * they can be, so they convert the same way. */
 #include "mmm-setup-path.h"
 
-#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "mmm-edit-distance.h"
 #include "mmm-roll-springs.h"
 #include "mmm-setup-schema.h"
 
 #define MMM_SETUP_PATH_MAX 256
-
-size_t
-mmm_setup_name_distance (const char *a, const char *b)
-{
-  enum
-  {
-    MAX = 64
-  };
-  size_t la = strlen (a), lb = strlen (b);
-  if (la >= MAX || lb >= MAX)
-    return (size_t)-1;
-  size_t row[MAX + 1];
-  for (size_t j = 0; j <= lb; j++)
-    row[j] = j;
-  for (size_t i = 1; i <= la; i++)
-    {
-      size_t diagonal = row[0];
-      row[0] = i;
-      for (size_t j = 1; j <= lb; j++)
-        {
-          size_t above = row[j];
-          size_t cost
-              = tolower ((unsigned char)a[i - 1]) == tolower ((unsigned char)b[j - 1]) ? 0 : 1;
-          size_t best = diagonal + cost;
-          if (row[j] + 1 < best)
-            best = row[j] + 1;
-          if (row[j - 1] + 1 < best)
-            best = row[j - 1] + 1;
-          row[j] = best;
-          diagonal = above;
-        }
-    }
-  return row[lb];
-}
 
 /* ---- derived parameters ------------------------------------------------ */
 
@@ -155,7 +121,7 @@ mmm_setup_derived_unknown (const char *path, MmmError *error)
   size_t best_distance = (size_t)-1;
   for (int d = 0; d < MMM_DERIVED_COUNT; d++)
     {
-      size_t distance = mmm_setup_name_distance (path, mmm_setup_derived[d].path);
+      size_t distance = mmm_edit_distance (path, mmm_setup_derived[d].path);
       if (distance < best_distance)
         best_distance = distance, best = mmm_setup_derived[d].path;
     }

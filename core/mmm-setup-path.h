@@ -47,6 +47,3 @@ MmmStatus mmm_setup_get_by_path (const MmmSetup *setup, const char *path, double
  * "" when path is unknown. */
 const char *mmm_setup_path_unit (const char *path);
 
-/* Levenshtein distance (case-insensitive) between two short names, for
- * "did you mean" messages; (size_t)-1 for names longer than 63 bytes. */
-size_t mmm_setup_name_distance (const char *a, const char *b);

@@ -4,9 +4,10 @@
  * their meaning are documented in docs/setup-format.md. */
 #include "mmm-setup-schema.h"
 
-#include <ctype.h>
 #include <stdio.h>
 #include <string.h>
+
+#include "mmm-edit-distance.h"
 
 #define MMM_SETUP_CAR(field) offsetof (MmmSetup, car.field)
 #define MMM_SETUP_SIM(field) offsetof (MmmSetup, simulation.field)
@@ -364,41 +365,6 @@ mmm_setup_key_find (MmmSetupSection section, const char *name)
   return MMM_SETUP_KEY_COUNT;
 }
 
-/* Levenshtein distance, for "did you mean" (key names are short). */
-static size_t
-mmm_setup_edit_distance (const char *a, const char *b)
-{
-  enum
-  {
-    MAX = 64
-  };
-  size_t la = strlen (a), lb = strlen (b);
-  if (la >= MAX || lb >= MAX)
-    return (size_t)-1;
-  size_t row[MAX + 1];
-  for (size_t j = 0; j <= lb; j++)
-    row[j] = j;
-  for (size_t i = 1; i <= la; i++)
-    {
-      size_t diagonal = row[0];
-      row[0] = i;
-      for (size_t j = 1; j <= lb; j++)
-        {
-          size_t above = row[j];
-          size_t cost
-              = tolower ((unsigned char)a[i - 1]) == tolower ((unsigned char)b[j - 1]) ? 0 : 1;
-          size_t best = diagonal + cost;
-          if (row[j] + 1 < best)
-            best = row[j] + 1;
-          if (row[j - 1] + 1 < best)
-            best = row[j - 1] + 1;
-          row[j] = best;
-          diagonal = above;
-        }
-    }
-  return row[lb];
-}
-
 const char *
 mmm_setup_key_suggest (MmmSetupSection section, const char *name, MmmSetupKey *elsewhere)
 {
@@ -422,7 +388,7 @@ mmm_setup_key_suggest (MmmSetupSection section, const char *name, MmmSetupKey *e
          the units are part of the names. */
       if (strncmp (candidate, name, length) == 0 && candidate[length] == '_')
         return candidate;
-      size_t distance = mmm_setup_edit_distance (name, candidate);
+      size_t distance = mmm_edit_distance (name, candidate);
       if (distance < best_distance)
         {
           best_distance = distance;

@@ -3,7 +3,6 @@
  * each node's mark giving the line of any error. */
 #include "mmm-study.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -11,6 +10,8 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "mmm-edit-distance.h"
+#include "mmm-file.h"
 #include "mmm-grid.h"
 #include "mmm-setup-path.h"
 #include "mmm-setup-schema.h"
@@ -88,7 +89,7 @@ mmm_study_check_keys (MmmStudyReader *r, const yaml_node_t *map, const char *whe
       for (const char *const *n = names; *n != NULL; n++)
         {
           known = known || strcmp (*n, name) == 0;
-          size_t d = mmm_setup_name_distance (name, *n);
+          size_t d = mmm_edit_distance (name, *n);
           if (d < best_distance)
             best_distance = d, best = *n;
         }
@@ -534,27 +535,19 @@ MmmStatus
 mmm_study_load_file (const char *path, MmmStudy *study, MmmError *error)
 {
   memset (study, 0, sizeof *study);
-  FILE *f = fopen (path, "rb");
-  if (f == NULL)
-    return mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "cannot open: %s",
-                          strerror (errno));
-  char *text = malloc (MMM_STUDY_MAX_FILE_BYTES);
-  size_t n = text != NULL ? fread (text, 1, MMM_STUDY_MAX_FILE_BYTES, f) : 0;
-  bool too_large = n == MMM_STUDY_MAX_FILE_BYTES;
-  fclose (f);
-  if (text == NULL || too_large)
-    {
-      free (text);
-      return mmm_error_set (error, text == NULL ? MMM_ERROR_NOMEM : MMM_ERROR_IO, path, 0, 0, NULL,
-                            "%s", text == NULL ? "out of memory" : "file too large for a study");
-    }
+  char *text;
+  unsigned long n;
+  MmmStatus status = mmm_file_read_all (path, MMM_STUDY_MAX_FILE_BYTES, "a study file", &text, &n,
+                                        error);
+  if (status != MMM_OK)
+    return status;
   char dir[1024];
   const char *slash = strrchr (path, '/');
   snprintf (dir, sizeof dir, "%.*s", slash != NULL ? (int)(slash - path) : 1,
             slash != NULL ? path : ".");
   if (slash == path)
     snprintf (dir, sizeof dir, "/");
-  MmmStatus status = mmm_study_load_string (text, n, path, dir, study, error);
+  status = mmm_study_load_string (text, n, path, dir, study, error);
   free (text);
   return status;
 }

@@ -1,5 +1,6 @@
 mmm_tir_sources = files(
   'mmm-error.c',
+  'mmm-file.c',
   'mmm-tir-reader.c',
   'mmm-mf61.c',
 )

@@ -8,6 +8,8 @@
  * half-loaded: on error the caller's struct is left zeroed. */
 #include "mmm-tir.h"
 
+#include "mmm-file.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <locale.h>
@@ -561,45 +563,10 @@ MmmStatus
 mmm_tir_load_file (const char *path, MmmTirParams *params, MmmError *error)
 {
   memset (params, 0, sizeof *params);
-  FILE *file = fopen (path, "rb");
-  if (file == NULL)
-    return mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "cannot open: %s",
-                          strerror (errno));
-  char *text = NULL;
-  size_t length = 0;
-  size_t capacity = 0;
-  MmmStatus status = MMM_OK;
-  for (;;)
-    {
-      if (length == capacity)
-        {
-          if (capacity >= (size_t) MMM_TIR_MAX_FILE_BYTES)
-            {
-              status = mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL,
-                                      "file is larger than %ld MiB: not a .tir file",
-                                      MMM_TIR_MAX_FILE_BYTES / (1024 * 1024));
-              break;
-            }
-          capacity = capacity ? 2 * capacity : 65536;
-          char *grown = realloc (text, capacity);
-          if (grown == NULL)
-            {
-              status = mmm_error_set (error, MMM_ERROR_NOMEM, path, 0, 0, NULL, "out of memory");
-              break;
-            }
-          text = grown;
-        }
-      size_t n = fread (text + length, 1, capacity - length, file);
-      length += n;
-      if (n == 0)
-        {
-          if (ferror (file))
-            status = mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "read error: %s",
-                                    strerror (errno));
-          break;
-        }
-    }
-  fclose (file);
+  char *text;
+  unsigned long length;
+  MmmStatus status = mmm_file_read_all (path, MMM_TIR_MAX_FILE_BYTES, "a .tir file", &text,
+                                        &length, error);
   if (status == MMM_OK)
     status = mmm_tir_parse (text, length, path, params, error);
   free (text);

@@ -6,6 +6,9 @@ mmm_adapt_sources = files(
   'mmm-adapt-plot.c',
   'mmm-kpi-list.c',
   'mmm-report-pages.c',
+  'mmm-results.c',
+  'mmm-results-csv.c',
+  'mmm-results-json.c',
   'mmm-run.c',
 )
 

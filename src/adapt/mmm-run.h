@@ -52,7 +52,8 @@ typedef struct
 typedef struct
 {
   MmmSetup setup;           /* owned copy of the setup as run (speed override applied) */
-  MmmVehicleModel *model;   /* owned; borrows setup's tyre data */
+  MmmVehicleModel *model;   /* owned; self-contained (MF6.1 copies its .tir parameters
+                               into MmmMf61Tyre), borrows nothing from setup */
   MmmSolver solver;         /* borrows model: valid while the result lives */
   MmmGrid *grid;            /* owned, never NULL after a successful run */
   MmmSteadyStateLine *line; /* owned; NULL when the line could not be solved */

@@ -6,51 +6,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mmm-file.h"
+
 static MmmStatus
 mmm_cli_csv_slurp (const char *path, char **text, size_t *length, MmmError *error)
 {
-  FILE *file = strcmp (path, "-") == 0 ? stdin : fopen (path, "rb");
-  if (file == NULL)
-    return mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "cannot open: %s",
-                          strerror (errno));
-  char *buf = NULL;
-  size_t used = 0, capacity = 0;
-  MmmStatus status = MMM_OK;
-  for (;;)
-    {
-      if (capacity - used < 2)
-        {
-          size_t grown_capacity = capacity ? 2 * capacity : 65536;
-          char *grown = realloc (buf, grown_capacity);
-          if (grown == NULL)
-            {
-              status = mmm_error_set (error, MMM_ERROR_NOMEM, path, 0, 0, NULL, "out of memory");
-              break;
-            }
-          buf = grown;
-          capacity = grown_capacity;
-        }
-      size_t n = fread (buf + used, 1, capacity - used - 1, file);
-      used += n;
-      if (n == 0)
-        {
-          if (ferror (file))
-            status = mmm_error_set (error, MMM_ERROR_IO, path, 0, 0, NULL, "read error: %s",
-                                    strerror (errno));
-          break;
-        }
-    }
-  if (file != stdin)
-    fclose (file);
-  if (status != MMM_OK)
-    {
-      free (buf);
-      return status;
-    }
-  buf[used] = '\0';
-  *text = buf;
-  *length = used;
-  return MMM_OK;
+  unsigned long n = 0;
+  MmmStatus status = strcmp (path, "-") == 0
+                         ? mmm_file_read_stream (stdin, path, 0, NULL, text, &n, error)
+                         : mmm_file_read_all (path, 0, NULL, text, &n, error);
+  *length = n;
+  return status;
 }
 
 /* A growable array of cell pointers. */

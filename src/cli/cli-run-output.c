@@ -1,58 +1,9 @@
-/* The KPI table and the CSV files of `mmm-cli run`. */
+/* The KPI table and the summary of `mmm-cli run`. */
 #include <math.h>
 #include <stdbool.h>
 #include <string.h>
 
 #include "cli-run-output.h"
-
-int
-mmm_cli_run_write_grid_csv (FILE *out, const MmmGrid *grid)
-{
-  fputs ("delta_deg,beta_deg,ay_mps2,ay_g,n_nm,cn,converged,iterations,flags", out);
-  for (int i = 0; i < grid->n_wheels; i++)
-    {
-      const char *w = grid->wheel_names[i];
-      fprintf (out, ",%s_fz_n,%s_sa_deg,%s_ia_deg,%s_fx_n,%s_fy_n,%s_mz_nm", w, w, w, w, w, w);
-    }
-  fputc ('\n', out);
-  for (int j = 0; j < grid->n_delta; j++)
-    for (int k = 0; k < grid->n_beta; k++)
-      {
-        const MmmPoint *p = mmm_grid_point (grid, j, k);
-        fprintf (out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,%u", p->delta_deg, p->beta_deg,
-                 p->ay_mps2, p->ay_g, p->n_nm, p->cn, p->converged ? 1 : 0, p->iterations,
-                 p->flags);
-        for (int i = 0; i < grid->n_wheels; i++)
-          {
-            const MmmWheelResult *w = &p->wheels[i];
-            fprintf (out, ",%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", w->fz_n, w->sa_deg, w->ia_deg,
-                     w->fx_n, w->fy_n, w->mz_nm);
-          }
-        fputc ('\n', out);
-      }
-  return ferror (out) ? -1 : 0;
-}
-
-int
-mmm_cli_run_write_steady_state_csv (FILE *out, const MmmSteadyStateLine *line)
-{
-  fputs ("delta_deg,ay_ss_mps2,beta_ss_deg,stability_index_per_g,ay_ss_g,road_wheel_deg,"
-         "yaw_rate_radps,radius_m,residual_n_nm,dn_dbeta_nm_per_deg,flags\n",
-         out);
-  for (int i = 0; i < line->n_points; i++)
-    {
-      const MmmSteadyStatePoint *p = &line->points[i];
-      fprintf (out, "%.10g,%.10g,%.10g,", p->delta_deg, p->ay_mps2, p->beta_deg);
-      if (p->si_available)
-        fprintf (out, "%.10g", p->stability_index_per_g);
-      fprintf (out, ",%.10g,%.10g,%.10g,", p->ay_g, p->road_wheel_deg, p->yaw_rate_radps);
-      /* empty on the straight, where R is infinite */
-      if (p->radius_available)
-        fprintf (out, "%.10g", p->radius_m);
-      fprintf (out, ",%.6g,%.10g,%u\n", p->n_residual_nm, p->dn_dbeta_nm_per_deg, p->flags);
-    }
-  return ferror (out) ? -1 : 0;
-}
 
 /* A KPI value in 14 columns: 5 significant figures (3045.2, 57.446, 0.1176; e-notation below
  * 1e-3), a residual below 5e-4 as 0.000, never a negative zero. */
@@ -125,38 +76,6 @@ mmm_cli_table_car_state (FILE *out, const MmmKpiCarState *s)
     }
 }
 
-const char *
-mmm_cli_run_limited_by (const MmmGrid *grid, const MmmKpis *kpis)
-{
-  const MmmKpiLocation *lim = &kpis->limit;
-  if (!lim->delta_deg.available || !lim->beta_deg.available)
-    return NULL;
-  if (kpis->limit_state.available)
-    for (int w = 0; w < kpis->limit_state.n_wheels; w++)
-      if (kpis->limit_state.wheels[w].lifted)
-        return "wheel lift";
-  for (int j = 0; j < grid->n_delta; j++)
-    for (int k = 0; k < grid->n_beta; k++)
-      {
-        const MmmPoint *p = mmm_grid_point (grid, j, k);
-        if (fabs (p->delta_deg - lim->delta_deg.value) > 1e-9
-            || fabs (p->beta_deg - lim->beta_deg.value) > 1e-9)
-          continue;
-        if (p->flags & MMM_POINT_WHEEL_LIFTED)
-          return "wheel lift";
-        static const int dj[] = { -1, 1, 0, 0 }, dk[] = { 0, 0, -1, 1 };
-        for (int d = 0; d < 4; d++)
-          {
-            int jj = j + dj[d], kk = k + dk[d];
-            if (jj < 0 || kk < 0 || jj >= grid->n_delta || kk >= grid->n_beta)
-              continue;
-            if (mmm_grid_point (grid, jj, kk)->flags & (MMM_POINT_ROLLOVER | MMM_POINT_WHEEL_LIFTED))
-              return "rollover";
-          }
-      }
-  return lim->at_grid_edge ? "grid edge" : "tyre saturation";
-}
-
 void
 mmm_cli_run_print_summary (FILE *out, FILE *warn, const MmmCliRunResult *r)
 {
@@ -210,7 +129,7 @@ mmm_cli_run_print_table (FILE *out, const MmmCliRunResult *r)
 
   fprintf (out, "\n2. Limit behaviour\n");
   mmm_cli_table_location (out, &k->limit, "grip", "balance (< 0 understeer)");
-  const char *limited_by = mmm_cli_run_limited_by (g, k);
+  const char *limited_by = mmm_results_limited_by (g, k);
   if (limited_by != NULL)
     fprintf (out, "  %-36s %14s\n", "limited by", limited_by);
   mmm_cli_table_derivatives (out, &k->limit_derivatives);

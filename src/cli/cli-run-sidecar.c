@@ -152,7 +152,7 @@ mmm_cli_run_print_sidecar_table (FILE *out, const MmmCliRunResult *r)
 
   fprintf (out, "\n2. Limit behaviour %22s %14s %14s\n", "", "left turns", "right turns");
   mmm_cli_sc_location (out, &L->limit, &R->limit, "grip", "balance N");
-  const char *by_l = mmm_cli_run_limited_by (g, L), *by_r = mmm_cli_run_limited_by (g, R);
+  const char *by_l = mmm_results_limited_by (g, L), *by_r = mmm_results_limited_by (g, R);
   fprintf (out, "  %-36s %14s %14s\n", "  limited by", by_l ? by_l : "n/a", by_r ? by_r : "n/a");
   fprintf (out, "  %-36s %14s %14s\n", "  balance", mmm_cli_sc_balance (MMM_KPI_SIDE_LEFT, &L->limit),
            mmm_cli_sc_balance (MMM_KPI_SIDE_RIGHT, &R->limit));

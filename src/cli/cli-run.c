@@ -14,6 +14,8 @@
 #include "mmm-cli.h"
 #include "mmm-grid.h"
 #include "mmm-kpi.h"
+#include "mmm-results-csv.h"
+#include "mmm-results-json.h"
 #include "mmm-setup-yaml.h"
 #include "mmm-solver.h"
 #include "mmm-steady-state.h"
@@ -101,9 +103,9 @@ mmm_cli_run_write (const char *dir, const char *name, const MmmCliRunResult *r, 
       fprintf (stderr, "mmm-cli run: %s: %s\n", path, strerror (errno));
       return -1;
     }
-  int status = which == 0   ? mmm_cli_run_write_grid_csv (f, r->grid)
-               : which == 1 ? mmm_cli_run_write_steady_state_csv (f, r->line)
-                            : mmm_cli_run_write_kpi_json (f, r);
+  int status = which == 0   ? mmm_results_write_grid_csv (f, r->grid)
+               : which == 1 ? mmm_results_write_steady_state_csv (f, r->line)
+                            : mmm_results_write_kpi_json (f, r);
   if (fclose (f) != 0 || status != 0)
     {
       fprintf (stderr, "mmm-cli run: %s: write error\n", path);

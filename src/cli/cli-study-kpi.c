@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli-study.h"
+#include "mmm-edit-distance.h"
 #include "mmm-setup-path.h"
 
 /* Short names for the KPIs plotted most, each a key of mmm_kpi_list. */
@@ -118,7 +119,7 @@ mmm_cli_study_kpi_resolve (const char *name, bool sidecar, char keys[2][64],
   for (const char *const *a = mmm_cli_study_aliases; *a != NULL; a += 2)
     for (int i = 0; i < 2; i++)
       {
-        size_t d = mmm_setup_name_distance (name, a[i]);
+        size_t d = mmm_edit_distance (name, a[i]);
         if (d < best)
           best = d, *suggestion = a[0];
       }

@@ -20,6 +20,10 @@ test('export-adapt', executable('test-export-adapt', 'test-export-adapt.c',
     dependencies: [mmm_adapt_dep, export_fontconfig_dep], include_directories: mmm_test_inc),
   env: export_env, suite: 'unit', timeout: 120)
 
+test('results-csv', executable('test-results-csv', 'test-results-csv.c',
+    dependencies: [mmm_adapt_dep], include_directories: mmm_test_inc),
+  suite: 'unit')
+
 foreach t : ['export-run', 'export-compare', 'export-report', 'export-tyre', 'export-errors']
   test(t, find_program('bash'), args: [files('test-' + t + '.sh')], env: export_env,
     depends: [mmm_cli, export_png_size], suite: 'golden', timeout: 180)

@@ -3,6 +3,11 @@ test('tir-reader',
     dependencies: mmm_tir_dep, include_directories: mmm_test_inc),
   env: mmm_test_env, suite: 'unit')
 
+test('file-read',
+  executable('test-file', 'test-file.c',
+    dependencies: mmm_tir_dep, include_directories: mmm_test_inc),
+  env: mmm_test_env, suite: 'unit')
+
 test('mf61-reference',
   executable('test-mf61-reference', 'test-mf61-reference.c',
     dependencies: mmm_tir_dep, include_directories: mmm_test_inc),
