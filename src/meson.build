@@ -18,7 +18,6 @@ mmm_cli_sources = files(
   'cli/cli-run.c',
   'cli/cli-run-output.c',
   'cli/cli-run-sidecar.c',
-  'cli/cli-kpi-json.c',
   'cli/cli-plots.c',
   'cli/cli-compare.c',
   'cli/cli-compare-table.c',

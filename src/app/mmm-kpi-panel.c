@@ -7,10 +7,12 @@
 #include "mmm-kpi-sidecar.h"
 
 /* The widgets of one KPI row. A sidecar shows its left and right turns side
- * by side (value, value_right; delta, delta_right) without C_N, which would
- * not fit twice. */
+ * by side (value, value_right) without C_N, which would not fit twice; its
+ * deltas go under the values (grid row `row_index + 1`, empty for a car, so
+ * GtkGrid gives it no height), as two more columns would not fit at 1366 px. */
 typedef struct {
   const MmmKpiRow *row;
+  int row_index;
   GtkLabel *value;
   GtkLabel *value_right;
   GtkLabel *cn;
@@ -24,7 +26,6 @@ enum {
   MMM_KPI_COLUMN_VALUE_RIGHT,
   MMM_KPI_COLUMN_CN,
   MMM_KPI_COLUMN_DELTA,
-  MMM_KPI_COLUMN_DELTA_RIGHT,
 };
 
 /* Per-wheel quantities of the car state zones. */
@@ -69,6 +70,12 @@ struct _MmmKpiPanel
 G_DEFINE_FINAL_TYPE (MmmKpiPanel, mmm_kpi_panel, GTK_TYPE_BOX)
 
 static const char *const mmm_kpi_panel_unavailable = "—";
+
+/* For xgettext only: the sidecar's wheel names as the core spells them
+ * (mmm-sidecar-model.c), looked up with _() in mmm_kpi_panel_show_wheels. */
+static const char *const mmm_kpi_panel_sidecar_wheels[] G_GNUC_UNUSED = {
+  N_("front"), N_("rear"), N_("side"),
+};
 
 static GtkLabel *
 mmm_kpi_panel_add_label (GtkGrid *grid, int column, int row, float xalign, const char *style_class)
@@ -115,8 +122,9 @@ mmm_kpi_panel_build_rows (MmmKpiPanel *self)
           gtk_label_set_text (self->headings[zone][1], _("Right turn"));
           next_row[zone] = 1;
         }
-      int r = next_row[zone]++;
-      MmmKpiPanelRow row = { .row = &rows[i] };
+      int r = next_row[zone];
+      next_row[zone] += 2; /* r + 1: a sidecar's deltas */
+      MmmKpiPanelRow row = { .row = &rows[i], .row_index = r };
       GtkLabel *name = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_NAME, r, 0.0f, NULL);
 
       gtk_label_set_text (name, _(rows[i].label));
@@ -133,7 +141,7 @@ mmm_kpi_panel_build_rows (MmmKpiPanel *self)
       gtk_style_context_add_class (gtk_widget_get_style_context (GTK_WIDGET (row.cn)),
                                    "dim-label");
       row.delta = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_DELTA, r, 1.0f, "mmm-kpi-value");
-      row.delta_right = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_DELTA_RIGHT, r, 1.0f,
+      row.delta_right = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE_RIGHT, r + 1, 1.0f,
                                                  "mmm-kpi-value");
       g_array_append_val (self->rows, row);
     }
@@ -261,6 +269,8 @@ mmm_kpi_panel_show_row (MmmKpiPanelRow *row, const MmmKpis *kpis, const MmmKpis 
   mmm_kpi_panel_show_value (row->value, row->row, kpis);
   gtk_widget_set_visible (GTK_WIDGET (row->value_right), right != NULL);
   gtk_widget_set_visible (GTK_WIDGET (row->delta_right), right != NULL && right_baseline != NULL);
+  /* A sidecar's delta has a line of its own: no baseline, no empty line. */
+  gtk_widget_set_visible (GTK_WIDGET (row->delta), right == NULL || baseline != NULL);
   if (right != NULL)
     {
       mmm_kpi_panel_show_value (row->value_right, row->row, right);
@@ -292,7 +302,9 @@ mmm_kpi_panel_show_wheels (MmmKpiPanelWheels *wheels, const MmmKpiCarState *stat
   for (int w = 0; w < MMM_MAX_WHEELS; w++)
     {
       gboolean present = state != NULL && w < state->n_wheels;
-      g_autofree char *name = present ? g_ascii_strup (state->wheel_names[w], -1) : NULL;
+      /* The core's names ("fl" ... or a sidecar's "front", "rear", "side"), in
+       * capitals as column headings; the sidecar's words are translated. */
+      g_autofree char *name = present ? g_utf8_strup (_(state->wheel_names[w]), -1) : NULL;
 
       gtk_label_set_text (wheels->names[w], present ? name : "");
       for (int q = 0; q < MMM_KPI_WHEEL_N_QUANTITIES; q++)
@@ -322,9 +334,26 @@ mmm_kpi_panel_show_wheels (MmmKpiPanelWheels *wheels, const MmmKpiCarState *stat
     }
 }
 
+/* A car's delta follows its C_N on the value's line; a sidecar's sits under
+ * the left-turn value, as delta_right does under the right-turn one. */
+static void
+mmm_kpi_panel_place_deltas (MmmKpiPanel *self, gboolean sidecar)
+{
+  for (guint i = 0; i < self->rows->len; i++)
+    {
+      MmmKpiPanelRow *row = &g_array_index (self->rows, MmmKpiPanelRow, i);
+      GtkWidget *delta = GTK_WIDGET (row->delta);
+      GtkContainer *grid = GTK_CONTAINER (gtk_widget_get_parent (delta));
+      gtk_container_child_set (grid, delta, "left-attach",
+                               sidecar ? MMM_KPI_COLUMN_VALUE : MMM_KPI_COLUMN_DELTA, "top-attach",
+                               row->row_index + (sidecar ? 1 : 0), NULL);
+    }
+}
+
 static void
 mmm_kpi_panel_show_sides (MmmKpiPanel *self, gboolean sidecar)
 {
+  mmm_kpi_panel_place_deltas (self, sidecar);
   for (int z = 0; z < MMM_KPI_ZONE_COUNT; z++)
     for (int side = 0; side < 2; side++)
       if (self->headings[z][side] != NULL)

@@ -1,7 +1,8 @@
 /* Results to files: the grid points as CSV (one row per point, every wheel's
- * state in columns) or the KPIs as JSON, chosen by the file's extension.
- * Numbers are written in the C locale with 17 significant digits, whatever
- * the GUI's language; the write is atomic (g_file_set_contents). */
+ * state in columns) or the KPIs as JSON, chosen by the file's extension. The
+ * bytes are `mmm-cli run`'s grid.csv and kpi.json (src/adapt's writers;
+ * docs/output-format.md), with a '.' decimal point whatever the GUI's
+ * language; the write is atomic (g_file_set_contents). */
 #pragma once
 
 #include <glib.h>
@@ -10,6 +11,7 @@
 
 G_BEGIN_DECLS
 
+/* The text of the file (free with g_free); NULL (errno set) if it cannot be made. */
 char *mmm_result_export_csv (MmmResult *result);
 char *mmm_result_export_json (MmmResult *result);
 

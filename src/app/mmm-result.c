@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "mmm-adapt-plot.h"
+#include "mmm-gerror.h"
 
 struct _MmmResult
 {
@@ -61,9 +62,11 @@ mmm_result_label_markers (MmmResult *self)
 }
 
 MmmResult *
-mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed_s)
+mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed_s,
+                GError **error)
 {
   g_autoptr (MmmResult) self = g_object_new (MMM_TYPE_RESULT, NULL);
+  MmmError core_error = { 0 };
 
   self->run = *run;
   memset (run, 0, sizeof *run);
@@ -72,9 +75,12 @@ mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed
   self->elapsed_s = elapsed_s;
   /* Built here, on the worker, so the main thread only draws. */
   if (mmm_plot_run_from_results (self->run.grid, self->run.line, &self->run.kpis, NULL,
-                                 self->run.setup.name, &self->plot, NULL)
+                                 self->run.setup.name, &self->plot, &core_error)
       != MMM_OK)
-    return NULL;
+    {
+      mmm_gerror_from_core (error, &core_error);
+      return NULL;
+    }
   mmm_result_label_markers (self);
   return g_steal_pointer (&self);
 }

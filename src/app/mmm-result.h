@@ -15,9 +15,11 @@ G_BEGIN_DECLS
 #define MMM_TYPE_RESULT (mmm_result_get_type ())
 G_DECLARE_FINAL_TYPE (MmmResult, mmm_result, MMM, RESULT, GObject)
 
-/* Takes over everything run owns (run is left zeroed); sidecar (NULL for a
- * car) is copied. NULL when out of memory. */
-MmmResult *mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed_s);
+/* Takes over everything run owns (run is left zeroed, whatever the outcome); sidecar (NULL
+ * for a car) is copied. NULL, with error (may be NULL) set from the core's own message, when
+ * the plots' copy of the results cannot be made. */
+MmmResult *mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed_s,
+                           GError **error);
 
 const MmmSetup *mmm_result_get_setup (MmmResult *self);
 const MmmGrid *mmm_result_get_grid (MmmResult *self);

@@ -173,10 +173,11 @@ mmm_run_job_thread (GTask *task, gpointer source_object, gpointer task_data,
     }
 
   double elapsed = (g_get_monotonic_time () - job->start_us) / (double) G_USEC_PER_SEC;
-  MmmResult *result = mmm_result_new (&run, sidecar, elapsed);
+  GError *error = NULL;
+  MmmResult *result = mmm_result_new (&run, sidecar, elapsed, &error);
   if (result == NULL)
     {
-      g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_FAILED, "%s", _("Out of memory"));
+      g_task_return_error (task, error);
       return;
     }
   g_task_return_pointer (task, result, g_object_unref);

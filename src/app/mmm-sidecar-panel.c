@@ -77,7 +77,8 @@ struct _MmmSidecarPanel
 
 G_DEFINE_FINAL_TYPE (MmmSidecarPanel, mmm_sidecar_panel, GTK_TYPE_BOX)
 
-enum {
+enum
+{
   PROP_0,
   PROP_DOCUMENT,
   N_PROPS
@@ -85,7 +86,7 @@ enum {
 
 static GParamSpec *mmm_sidecar_panel_props[N_PROPS];
 
-#define SPIN(widget, member, unit, key)                                                  \
+#define SPIN(widget, member, unit, key)                                                            \
   MMM_FIELD_SPIN (MmmSidecarPanel, MmmSetup, widget, sidecar.member, MMM_FIELD_DOUBLE, unit, key)
 
 /* The keys are the setup file's dotted paths (docs/setup-format.md, the
@@ -94,45 +95,68 @@ static GParamSpec *mmm_sidecar_panel_props[N_PROPS];
 static const MmmFieldSpec mmm_sidecar_panel_fields[] = {
   SPIN (front_x_spin, front.x_m, MMM_UNIT_MM_FROM_M, "vehicle.wheels.front.x_m"),
   SPIN (front_y_spin, front.y_m, MMM_UNIT_MM_FROM_M, "vehicle.wheels.front.y_m"),
-  SPIN (front_toe_spin, front.static_toe_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.wheels.front.static_toe_deg"),
-  SPIN (front_camber_spin, front.static_camber_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.wheels.front.static_camber_deg"),
-  SPIN (front_roll_camber_c1_spin, front.roll_camber_c1, MMM_UNIT_SI, "vehicle.wheels.front.roll_camber_c1"),
-  SPIN (front_roll_camber_c2_spin, front.roll_camber_c2, MMM_UNIT_SI, "vehicle.wheels.front.roll_camber_c2_per_deg"),
+  SPIN (front_toe_spin, front.static_toe_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.wheels.front.static_toe_deg"),
+  SPIN (front_camber_spin, front.static_camber_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.wheels.front.static_camber_deg"),
+  SPIN (front_roll_camber_c1_spin, front.roll_camber_c1, MMM_UNIT_SI,
+        "vehicle.wheels.front.roll_camber_c1"),
+  SPIN (front_roll_camber_c2_spin, front.roll_camber_c2, MMM_UNIT_SI,
+        "vehicle.wheels.front.roll_camber_c2_per_deg"),
   SPIN (rear_x_spin, rear.x_m, MMM_UNIT_MM_FROM_M, "vehicle.wheels.rear.x_m"),
   SPIN (rear_y_spin, rear.y_m, MMM_UNIT_MM_FROM_M, "vehicle.wheels.rear.y_m"),
-  SPIN (rear_toe_spin, rear.static_toe_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.wheels.rear.static_toe_deg"),
-  SPIN (rear_camber_spin, rear.static_camber_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.wheels.rear.static_camber_deg"),
-  SPIN (rear_roll_camber_c1_spin, rear.roll_camber_c1, MMM_UNIT_SI, "vehicle.wheels.rear.roll_camber_c1"),
-  SPIN (rear_roll_camber_c2_spin, rear.roll_camber_c2, MMM_UNIT_SI, "vehicle.wheels.rear.roll_camber_c2_per_deg"),
+  SPIN (rear_toe_spin, rear.static_toe_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.wheels.rear.static_toe_deg"),
+  SPIN (rear_camber_spin, rear.static_camber_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.wheels.rear.static_camber_deg"),
+  SPIN (rear_roll_camber_c1_spin, rear.roll_camber_c1, MMM_UNIT_SI,
+        "vehicle.wheels.rear.roll_camber_c1"),
+  SPIN (rear_roll_camber_c2_spin, rear.roll_camber_c2, MMM_UNIT_SI,
+        "vehicle.wheels.rear.roll_camber_c2_per_deg"),
   SPIN (side_x_spin, side.x_m, MMM_UNIT_MM_FROM_M, "vehicle.wheels.side.x_m"),
   SPIN (side_y_spin, side.y_m, MMM_UNIT_MM_FROM_M, "vehicle.wheels.side.y_m"),
-  SPIN (side_toe_spin, side.static_toe_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.wheels.side.static_toe_deg"),
-  SPIN (side_camber_spin, side.static_camber_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.wheels.side.static_camber_deg"),
-  SPIN (side_roll_camber_c1_spin, side.roll_camber_c1, MMM_UNIT_SI, "vehicle.wheels.side.roll_camber_c1"),
-  SPIN (side_roll_camber_c2_spin, side.roll_camber_c2, MMM_UNIT_SI, "vehicle.wheels.side.roll_camber_c2_per_deg"),
+  SPIN (side_toe_spin, side.static_toe_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.wheels.side.static_toe_deg"),
+  SPIN (side_camber_spin, side.static_camber_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.wheels.side.static_camber_deg"),
+  SPIN (side_roll_camber_c1_spin, side.roll_camber_c1, MMM_UNIT_SI,
+        "vehicle.wheels.side.roll_camber_c1"),
+  SPIN (side_roll_camber_c2_spin, side.roll_camber_c2, MMM_UNIT_SI,
+        "vehicle.wheels.side.roll_camber_c2_per_deg"),
   SPIN (vehicle_mass_spin, vehicle_mass_kg, MMM_UNIT_SI, "vehicle.masses.vehicle_mass_kg"),
   SPIN (vehicle_cg_x_spin, vehicle_cg_x_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.vehicle_cg_x_m"),
   SPIN (vehicle_cg_y_spin, vehicle_cg_y_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.vehicle_cg_y_m"),
-  SPIN (vehicle_cg_height_spin, vehicle_cg_height_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.vehicle_cg_height_m"),
+  SPIN (vehicle_cg_height_spin, vehicle_cg_height_m, MMM_UNIT_MM_FROM_M,
+        "vehicle.masses.vehicle_cg_height_m"),
   SPIN (yaw_inertia_spin, yaw_inertia_kgm2, MMM_UNIT_SI, "vehicle.masses.yaw_inertia_kgm2"),
   SPIN (corner_front_spin, corner_front_kg, MMM_UNIT_SI, "vehicle.masses.corner_weights.front_kg"),
   SPIN (corner_rear_spin, corner_rear_kg, MMM_UNIT_SI, "vehicle.masses.corner_weights.rear_kg"),
   SPIN (corner_side_spin, corner_side_kg, MMM_UNIT_SI, "vehicle.masses.corner_weights.side_kg"),
-  SPIN (driver_mass_spin, driver_mass_kg, MMM_UNIT_SI, "vehicle.masses.corner_weights.driver_mass_kg"),
+  SPIN (driver_mass_spin, driver_mass_kg, MMM_UNIT_SI,
+        "vehicle.masses.corner_weights.driver_mass_kg"),
   SPIN (driver_x_spin, driver_x_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.corner_weights.driver_x_m"),
   SPIN (driver_y_spin, driver_y_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.corner_weights.driver_y_m"),
   SPIN (passenger_mass_spin, passenger_mass_kg, MMM_UNIT_SI, "vehicle.masses.passenger.mass_kg"),
   SPIN (passenger_x_spin, passenger_x_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.passenger.x_m"),
-  SPIN (passenger_rest_y_spin, passenger_rest_y_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.passenger.rest.y_m"),
-  SPIN (passenger_rest_z_spin, passenger_rest_z_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.passenger.rest.z_m"),
-  SPIN (passenger_left_y_spin, passenger_left_y_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.passenger.left_turn.y_m"),
-  SPIN (passenger_left_z_spin, passenger_left_z_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.passenger.left_turn.z_m"),
-  SPIN (passenger_right_y_spin, passenger_right_y_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.passenger.right_turn.y_m"),
-  SPIN (passenger_right_z_spin, passenger_right_z_m, MMM_UNIT_MM_FROM_M, "vehicle.masses.passenger.right_turn.z_m"),
-  SPIN (passenger_shift_spin, passenger_shift_g, MMM_UNIT_SI, "vehicle.masses.passenger.ay_shift_g"),
+  SPIN (passenger_rest_y_spin, passenger_rest_y_m, MMM_UNIT_MM_FROM_M,
+        "vehicle.masses.passenger.rest.y_m"),
+  SPIN (passenger_rest_z_spin, passenger_rest_z_m, MMM_UNIT_MM_FROM_M,
+        "vehicle.masses.passenger.rest.z_m"),
+  SPIN (passenger_left_y_spin, passenger_left_y_m, MMM_UNIT_MM_FROM_M,
+        "vehicle.masses.passenger.left_turn.y_m"),
+  SPIN (passenger_left_z_spin, passenger_left_z_m, MMM_UNIT_MM_FROM_M,
+        "vehicle.masses.passenger.left_turn.z_m"),
+  SPIN (passenger_right_y_spin, passenger_right_y_m, MMM_UNIT_MM_FROM_M,
+        "vehicle.masses.passenger.right_turn.y_m"),
+  SPIN (passenger_right_z_spin, passenger_right_z_m, MMM_UNIT_MM_FROM_M,
+        "vehicle.masses.passenger.right_turn.z_m"),
+  SPIN (passenger_shift_spin, passenger_shift_g, MMM_UNIT_SI,
+        "vehicle.masses.passenger.ay_shift_g"),
   SPIN (handlebar_ratio_spin, handlebar_ratio, MMM_UNIT_SI, "vehicle.chassis.handlebar_ratio"),
-  SPIN (roll_gradient_spin, roll_gradient_deg_per_g, MMM_UNIT_SI, "vehicle.chassis.roll_gradient_deg_per_g"),
-  SPIN (air_density_spin, air_density_kg_per_m3, MMM_UNIT_SI, "vehicle.aerodynamics.air_density_kg_per_m3"),
+  SPIN (roll_gradient_spin, roll_gradient_deg_per_g, MMM_UNIT_SI,
+        "vehicle.chassis.roll_gradient_deg_per_g"),
+  SPIN (air_density_spin, air_density_kg_per_m3, MMM_UNIT_SI,
+        "vehicle.aerodynamics.air_density_kg_per_m3"),
   SPIN (cla_spin, downforce_cla_m2, MMM_UNIT_SI, "vehicle.aerodynamics.downforce_cla_m2"),
   SPIN (cda_spin, drag_cda_m2, MMM_UNIT_SI, "vehicle.aerodynamics.drag_cda_m2"),
   SPIN (cp_x_spin, cp_x_m, MMM_UNIT_MM_FROM_M, "vehicle.aerodynamics.centre_of_pressure_x_m"),
@@ -154,9 +178,9 @@ mmm_sidecar_panel_show_mass_input (MmmSidecarPanel *self)
   gtk_widget_set_visible (self->corner_grid, corners);
   gtk_widget_set_visible (self->driver_grid, corners);
   gtk_widget_set_sensitive (self->driver_grid, !p->corner_crew_on_board);
-  GtkSpinButton *moving[] = { self->passenger_left_y_spin, self->passenger_left_z_spin,
-                              self->passenger_right_y_spin, self->passenger_right_z_spin,
-                              self->passenger_shift_spin };
+  GtkSpinButton *moving[]
+      = { self->passenger_left_y_spin, self->passenger_left_z_spin, self->passenger_right_y_spin,
+          self->passenger_right_z_spin, self->passenger_shift_spin };
   for (gsize m = 0; m < G_N_ELEMENTS (moving); m++)
     gtk_widget_set_sensitive (GTK_WIDGET (moving[m]), !p->passenger_fixed);
 }
@@ -170,13 +194,12 @@ mmm_sidecar_panel_load (MmmSidecarPanel *self)
   g_return_if_fail (MMM_IS_SIDECAR_PANEL (self));
   self->loading = TRUE;
   mmm_field_load (self, mmm_sidecar_panel_fields, G_N_ELEMENTS (mmm_sidecar_panel_fields), setup);
-  gtk_combo_box_set_active (GTK_COMBO_BOX (self->mass_input_combo), (int) p->mass_input);
+  gtk_combo_box_set_active (GTK_COMBO_BOX (self->mass_input_combo), (int)p->mass_input);
   gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->crew_on_board_check),
                                 p->corner_crew_on_board);
   gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->passenger_fixed_check),
                                 p->passenger_fixed);
-  gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->rear_driven_check),
-                                p->rear_wheel_driven);
+  gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->rear_driven_check), p->rear_wheel_driven);
   gtk_text_buffer_set_text (self->notes_buffer, setup->notes != NULL ? setup->notes : "", -1);
   for (int w = 0; w < MMM_SIDECAR_PANEL_N_WHEELS; w++)
     mmm_tyre_editor_load (self->tyre_editors[w]);
@@ -191,7 +214,7 @@ mmm_sidecar_panel_mass_input_changed_cb (GtkComboBox *combo, MmmSidecarPanel *se
 
   if (active < 0 || self->loading)
     return;
-  mmm_document_edit (self->document)->sidecar.mass_input = (MmmSidecarMassInput) active;
+  mmm_document_edit (self->document)->sidecar.mass_input = (MmmSidecarMassInput)active;
   mmm_sidecar_panel_show_mass_input (self);
   mmm_document_changed (self->document);
 }
@@ -258,7 +281,9 @@ gboolean
 mmm_sidecar_panel_mark_invalid (MmmSidecarPanel *self, const char *key, const char *reason)
 {
   static const char *const tyre_keys[MMM_SIDECAR_PANEL_N_WHEELS] = {
-    "vehicle.wheels.front.tyre", "vehicle.wheels.rear.tyre", "vehicle.wheels.side.tyre",
+    "vehicle.wheels.front.tyre",
+    "vehicle.wheels.rear.tyre",
+    "vehicle.wheels.side.tyre",
   };
 
   g_return_val_if_fail (MMM_IS_SIDECAR_PANEL (self), FALSE);
@@ -304,8 +329,8 @@ static void
 mmm_sidecar_panel_constructed (GObject *object)
 {
   MmmSidecarPanel *self = MMM_SIDECAR_PANEL (object);
-  GtkBox *boxes[MMM_SIDECAR_PANEL_N_WHEELS] = { self->tyre_front_box, self->tyre_rear_box,
-                                                self->tyre_side_box };
+  GtkBox *boxes[MMM_SIDECAR_PANEL_N_WHEELS]
+      = { self->tyre_front_box, self->tyre_rear_box, self->tyre_side_box };
 
   G_OBJECT_CLASS (mmm_sidecar_panel_parent_class)->constructed (object);
   g_return_if_fail (MMM_IS_DOCUMENT (self->document));
@@ -330,11 +355,8 @@ mmm_sidecar_panel_get_property (GObject *object, guint prop_id, GValue *value, G
 
   switch (prop_id)
     {
-    case PROP_DOCUMENT:
-      g_value_set_object (value, self->document);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_DOCUMENT: g_value_set_object (value, self->document); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -346,11 +368,8 @@ mmm_sidecar_panel_set_property (GObject *object, guint prop_id, const GValue *va
 
   switch (prop_id)
     {
-    case PROP_DOCUMENT:
-      self->document = g_value_dup_object (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_DOCUMENT: self->document = g_value_dup_object (value); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -365,9 +384,9 @@ mmm_sidecar_panel_class_init (MmmSidecarPanelClass *klass)
   object_class->get_property = mmm_sidecar_panel_get_property;
   object_class->set_property = mmm_sidecar_panel_set_property;
 
-  mmm_sidecar_panel_props[PROP_DOCUMENT] =
-      g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
-                           G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
+  mmm_sidecar_panel_props[PROP_DOCUMENT]
+      = g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
+                             G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, mmm_sidecar_panel_props);
 
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/sidecar-panel.ui");

@@ -17,8 +17,8 @@ mmm_window_vehicle_is_empty (const MmmSetup *setup, MmmVehicleType type)
   if (type == MMM_VEHICLE_CAR)
     return !(setup->car.wheelbase_m > 0);
   const MmmSidecarParams *p = &setup->sidecar;
-  return p->front.x_m == p->rear.x_m && p->front.y_m == p->rear.y_m
-         && p->side.x_m == p->rear.x_m && p->side.y_m == p->rear.y_m;
+  return p->front.x_m == p->rear.x_m && p->front.y_m == p->rear.y_m && p->side.x_m == p->rear.x_m
+         && p->side.y_m == p->rear.y_m;
 }
 
 static void
@@ -45,9 +45,9 @@ mmm_window_vehicle_show_type (MmmWindow *self, MmmVehicleType type)
 {
   g_signal_handlers_block_by_func (self->vehicle_type_combo, mmm_window_vehicle_type_changed_cb,
                                    self);
-  gtk_combo_box_set_active (GTK_COMBO_BOX (self->vehicle_type_combo), (int) type);
-  g_signal_handlers_unblock_by_func (self->vehicle_type_combo,
-                                     mmm_window_vehicle_type_changed_cb, self);
+  gtk_combo_box_set_active (GTK_COMBO_BOX (self->vehicle_type_combo), (int)type);
+  g_signal_handlers_unblock_by_func (self->vehicle_type_combo, mmm_window_vehicle_type_changed_cb,
+                                     self);
   gtk_stack_set_visible_child_name (self->vehicle_stack, mmm_window_vehicle_pages[type]);
 }
 
@@ -58,7 +58,7 @@ mmm_window_vehicle_type_changed_cb (GtkComboBox *combo, MmmWindow *self)
 
   if (active < 0 || active > MMM_VEHICLE_SIDECAR)
     return;
-  MmmVehicleType type = (MmmVehicleType) active;
+  MmmVehicleType type = (MmmVehicleType)active;
   MmmSetup *setup = mmm_document_edit (self->document);
   if (setup->vehicle_type == type)
     return;
@@ -104,4 +104,12 @@ mmm_window_vehicle_mark_invalid (MmmWindow *self, const char *key, const char *r
   if (mmm_document_get_setup (self->document)->vehicle_type == MMM_VEHICLE_SIDECAR)
     return mmm_sidecar_panel_mark_invalid (self->sidecar_panel, key, reason);
   return mmm_vehicle_panel_mark_invalid (self->vehicle_panel, key, reason);
+}
+
+void
+mmm_window_set_vehicle_type (MmmWindow *self, MmmVehicleType type)
+{
+  g_return_if_fail (MMM_IS_WINDOW (self));
+  /* Through the combo, so its "changed" handler is the one code path. */
+  gtk_combo_box_set_active (GTK_COMBO_BOX (self->vehicle_type_combo), (int)type);
 }

@@ -60,6 +60,11 @@ MmmDocument *mmm_window_get_document (MmmWindow *self);
 MmmRunner *mmm_window_get_runner (MmmWindow *self);
 MmmVehiclePanel *mmm_window_get_vehicle_panel (MmmWindow *self);
 MmmSidecarPanel *mmm_window_get_sidecar_panel (MmmWindow *self);
+
+/* Chooses the vehicle type as the Vehicle tab's combo does: the setup
+ * becomes that type (an empty vehicle starts from the bundled one) and its
+ * panel is shown. */
+void mmm_window_set_vehicle_type (MmmWindow *self, MmmVehicleType type);
 MmmSimulationPanel *mmm_window_get_simulation_panel (MmmWindow *self);
 MmmStatusPanel *mmm_window_get_status_panel (MmmWindow *self);
 MmmKpiPanel *mmm_window_get_kpi_panel (MmmWindow *self);

@@ -14,8 +14,7 @@
  * object names in path (NULL-terminated), each after the one before. A value
  * is either {"available": true, "value": x} or a bare number. */
 static gboolean
-test_sidecar_json_number (const char *json, const char *const *path, const char *key,
-                          double *value)
+test_sidecar_json_number (const char *json, const char *const *path, const char *key, double *value)
 {
   const char *at = json;
 
@@ -50,7 +49,7 @@ test_sidecar_run_cli (const char *setup_path, char **dir_out)
   char *json = NULL;
   int status = -1;
 
-  CHECK (g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
+  CHECK (g_spawn_sync (NULL, (char **)argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
                        NULL, &status, NULL)
              && status == 0,
          "mmm-cli run %s failed", setup_path);
@@ -81,12 +80,11 @@ test_sidecar_check (MmmKpiPanel *kpis, const char *json, const char *const *path
 
   CHECK (test_sidecar_json_number (json, path, json_key, &value), "%s.%s in kpi.json", path[0],
          json_key);
-  g_autofree char *expected = unit[0] != '\0'
-                                  ? g_strdup_printf ("%.*f %s", digits, value, _(unit))
-                                  : g_strdup_printf ("%.*f", digits, value);
+  g_autofree char *expected = unit[0] != '\0' ? g_strdup_printf ("%.*f %s", digits, value, _ (unit))
+                                              : g_strdup_printf ("%.*f", digits, value);
   const char *shown = mmm_kpi_panel_get_side_text (kpis, panel_key, side);
-  CHECK (g_strcmp0 (shown, expected) == 0, "%s (%s turns) shows %s, mmm-cli gives %s",
-         panel_key, side == MMM_KPI_SIDE_RIGHT ? "right" : "left", shown, expected);
+  CHECK (g_strcmp0 (shown, expected) == 0, "%s (%s turns) shows %s, mmm-cli gives %s", panel_key,
+         side == MMM_KPI_SIDE_RIGHT ? "right" : "left", shown, expected);
 }
 
 /* Both turn columns and the sidecar rows against mmm-cli's kpi.json. */
@@ -96,7 +94,8 @@ test_sidecar_kpis_match_cli (MmmWindow *window, const char *setup_path)
   MmmKpiPanel *kpis = mmm_window_get_kpi_panel (window);
   g_autofree char *dir = NULL;
   g_autofree char *json = NULL;
-  static const struct {
+  static const struct
+  {
     const char *section, *json_key, *panel_key;
     int digits;
     const char *unit;
@@ -106,7 +105,8 @@ test_sidecar_kpis_match_cli (MmmWindow *window, const char *setup_path)
     { "corner_entry", "control_nm_per_deg", "entry.control", 1, "N·m/deg" },
     { "corner_entry", "stability_nm_per_deg", "entry.stability", 1, "N·m/deg" },
   };
-  static const struct {
+  static const struct
+  {
     const char *path[3];
     const char *json_key, *panel_key;
     int digits;
@@ -143,8 +143,8 @@ test_sidecar_scenario (TestState *state)
 {
   MmmWindow *window = state->window;
   g_autoptr (GError) error = NULL;
-  g_autofree char *path = g_build_filename (g_getenv ("MMM_DATADIR"), "setups", "sidecar.yaml",
-                                            NULL);
+  g_autofree char *path
+      = g_build_filename (g_getenv ("MMM_DATADIR"), "setups", "sidecar.yaml", NULL);
   MmmSidecarPanel *panel = mmm_window_get_sidecar_panel (window);
 
   /* The car's baseline would turn the diagram into an overlay. */
@@ -159,11 +159,12 @@ test_sidecar_scenario (TestState *state)
   CHECK (gtk_widget_get_mapped (GTK_WIDGET (panel)), "the sidecar panel is not shown");
   CHECK (!gtk_widget_get_mapped (GTK_WIDGET (mmm_window_get_vehicle_panel (window))),
          "the car panel is shown for a sidecar");
-  static const struct {
+  static const struct
+  {
     const char *key;
     double shown;
   } inputs[] = {
-    { "vehicle.wheels.front.x_m", 2175.0 },       /* mm */
+    { "vehicle.wheels.front.x_m", 2175.0 }, /* mm */
     { "vehicle.wheels.side.y_m", 1150.0 },
     { "vehicle.masses.corner_weights.rear_kg", 210.0 },
     { "vehicle.masses.passenger.mass_kg", 65.0 },
@@ -174,9 +175,9 @@ test_sidecar_scenario (TestState *state)
   for (gsize i = 0; i < G_N_ELEMENTS (inputs); i++)
     {
       GtkWidget *input = mmm_sidecar_panel_get_input (panel, inputs[i].key);
-      CHECK (input != NULL && fabs (gtk_spin_button_get_value (GTK_SPIN_BUTTON (input))
-                                    - inputs[i].shown)
-                                  < 1e-6,
+      CHECK (input != NULL
+                 && fabs (gtk_spin_button_get_value (GTK_SPIN_BUTTON (input)) - inputs[i].shown)
+                        < 1e-6,
              "%s shows %g, the file says %g", inputs[i].key,
              input != NULL ? gtk_spin_button_get_value (GTK_SPIN_BUTTON (input)) : NAN,
              inputs[i].shown);
@@ -186,12 +187,13 @@ test_sidecar_scenario (TestState *state)
   test_sidecar_kpis_match_cli (window, path);
   test_screenshot_shows_diagram (window, "gui-screenshot-sidecar.png");
 
-  /* A heavier passenger changes the result. */
+  /* A heavier passenger changes the result, against this one as the baseline. */
+  g_action_group_activate_action (G_ACTION_GROUP (window), "set-baseline", NULL);
   MmmKpiPanel *kpis = mmm_window_get_kpi_panel (window);
-  g_autofree char *ratio_before = g_strdup (
-      mmm_kpi_panel_get_side_text (kpis, "sidecar.tip_left", MMM_KPI_SIDE_LEFT));
-  GtkSpinButton *passenger = GTK_SPIN_BUTTON (
-      mmm_sidecar_panel_get_input (panel, "vehicle.masses.passenger.mass_kg"));
+  g_autofree char *ratio_before
+      = g_strdup (mmm_kpi_panel_get_side_text (kpis, "sidecar.tip_left", MMM_KPI_SIDE_LEFT));
+  GtkSpinButton *passenger
+      = GTK_SPIN_BUTTON (mmm_sidecar_panel_get_input (panel, "vehicle.masses.passenger.mass_kg"));
   before = state->results;
   gtk_spin_button_set_value (passenger, 90.0);
   CHECK (mmm_document_get_setup (mmm_window_get_document (window))->sidecar.passenger_mass_kg
@@ -199,10 +201,17 @@ test_sidecar_scenario (TestState *state)
          "the passenger mass was not written to the setup");
   CHECK (test_wait_for_count (&state->results, before, TEST_TIMEOUT_S), "no re-run");
   test_pump (0.2);
-  const char *ratio_after = mmm_kpi_panel_get_side_text (kpis, "sidecar.tip_left",
-                                                         MMM_KPI_SIDE_LEFT);
+  const char *ratio_after
+      = mmm_kpi_panel_get_side_text (kpis, "sidecar.tip_left", MMM_KPI_SIDE_LEFT);
   CHECK (g_strcmp0 (ratio_before, ratio_after) != 0,
          "left tip limit unchanged (%s) with a heavier passenger", ratio_after);
+  /* Both turn directions have their delta, and the window still fits the screen. */
+  g_autofree char *baseline_shot = test_output_path ("gui-screenshot-sidecar-baseline.png");
+  mmm_screenshot_save (GTK_WIDGET (window), baseline_shot, NULL);
+  CHECK (gtk_widget_get_allocated_width (GTK_WIDGET (window)) <= TEST_WIDTH + 24,
+         "the sidecar's deltas widen the window to %d px",
+         gtk_widget_get_allocated_width (GTK_WIDGET (window)));
+  g_action_group_activate_action (G_ACTION_GROUP (window), "clear-baseline", NULL);
 
   /* An invalid value is marked at its input and blocks the run. */
   GtkSpinButton *shift = GTK_SPIN_BUTTON (
@@ -220,4 +229,25 @@ test_sidecar_scenario (TestState *state)
   setup->sidecar.passenger_shift_g = shift_g;
   mmm_document_changed (mmm_window_get_document (window));
   CHECK (g_action_get_enabled (run), "run still disabled after fixing the input");
+
+  /* The vehicle-type choice: a car from the sidecar file starts as the bundled car and runs. */
+  before = state->results;
+  mmm_window_set_vehicle_type (window, MMM_VEHICLE_CAR);
+  test_pump (0.2);
+  setup = mmm_document_edit (mmm_window_get_document (window));
+  CHECK (setup->vehicle_type == MMM_VEHICLE_CAR && setup->car.wheelbase_m > 1.0,
+         "switching to a car: type %d, wheelbase %g m", (int)setup->vehicle_type,
+         setup->car.wheelbase_m);
+  CHECK (gtk_widget_get_mapped (GTK_WIDGET (mmm_window_get_vehicle_panel (window)))
+             && !gtk_widget_get_mapped (GTK_WIDGET (panel)),
+         "the car panel is not shown after choosing a car");
+  CHECK (test_wait_for_count (&state->results, before, TEST_TIMEOUT_S), "the car did not run");
+  CHECK (!mmm_result_has_sides (mmm_window_get_result (window)), "a car result with sides");
+  /* And back: the sidecar's own inputs were kept. */
+  mmm_window_set_vehicle_type (window, MMM_VEHICLE_SIDECAR);
+  test_pump (0.2);
+  CHECK (mmm_document_get_setup (mmm_window_get_document (window))->sidecar.passenger_mass_kg
+             == 90.0,
+         "the sidecar inputs were lost switching back");
+  CHECK (gtk_widget_get_mapped (GTK_WIDGET (panel)), "the sidecar panel is not back");
 }

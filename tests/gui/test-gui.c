@@ -279,6 +279,37 @@ test_report (MmmWindow *window)
          MMM_REPORT_PAGES);
 }
 
+/* The exported KPIs are the CLI's kpi.json and valid JSON: no g_strescape octal escapes of
+ * β, δ or °, no bare nan. json.load when python3 is here, else those two checks. Takes path. */
+static void
+test_export_json (char *path)
+{
+  g_autofree char *owned = path;
+  g_autofree char *json = NULL;
+  g_autofree char *python = g_find_program_in_path ("python3");
+
+  CHECK (g_file_get_contents (path, &json, NULL, NULL), "cannot read %s", path);
+  if (json == NULL)
+    return;
+  CHECK (g_str_has_prefix (json, "{\n  \"setup\": ") && strstr (json, "\"limit\": {") != NULL,
+         "JSON is not kpi.json's layout");
+  CHECK (strstr (json, ": nan") == NULL && strstr (json, ": -nan") == NULL, "JSON has a bare nan");
+  for (const char *p = strchr (json, '\\'); p != NULL; p = strchr (p + 2, '\\'))
+    CHECK (!g_ascii_isdigit (p[1]), "JSON has an octal escape at byte %d", (int) (p - json));
+  if (python == NULL)
+    return;
+  const char *argv[] = { python, "-c", "import json,sys; json.load(open(sys.argv[1]))", path,
+                         NULL };
+  g_autofree char *err = NULL;
+  int wait_status = 0;
+  g_autoptr (GError) error = NULL;
+  CHECK (g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
+                       &err, &wait_status, &error),
+         "python3: %s", error != NULL ? error->message : "");
+  CHECK (g_spawn_check_wait_status (wait_status, NULL), "JSON does not parse: %s",
+         err != NULL ? err : "");
+}
+
 /* The visible plot to PNG, SVG and PDF; the result to CSV and JSON; the PDF report. */
 static void
 test_exports (MmmWindow *window)
@@ -315,6 +346,9 @@ test_exports (MmmWindow *window)
   g_autofree char *csv = NULL;
   g_file_get_contents (csv_path, &csv, NULL, NULL);
   CHECK (csv != NULL && g_str_has_prefix (csv, "delta_deg,beta_deg,ay_mps2"), "CSV header");
+  CHECK (csv != NULL && strstr (csv, ",nan") == NULL && strstr (csv, "nan,") == NULL,
+         "CSV has a nan field");
+  test_export_json (test_output_path ("gui-results.json"));
   test_report (window);
 }
 

@@ -11,20 +11,21 @@
 
 extern int test_failures;
 
-#define CHECK(cond, ...)                                                                 \
-  do                                                                                     \
-    {                                                                                    \
-      if (!(cond))                                                                       \
-        {                                                                                \
-          test_failures++;                                                               \
-          g_printerr ("%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);           \
-          g_printerr (__VA_ARGS__);                                                      \
-          g_printerr ("\n");                                                             \
-        }                                                                                \
-    }                                                                                    \
+#define CHECK(cond, ...)                                                                           \
+  do                                                                                               \
+    {                                                                                              \
+      if (!(cond))                                                                                 \
+        {                                                                                          \
+          test_failures++;                                                                         \
+          g_printerr ("%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);                     \
+          g_printerr (__VA_ARGS__);                                                                \
+          g_printerr ("\n");                                                                       \
+        }                                                                                          \
+    }                                                                                              \
   while (0)
 
-typedef struct {
+typedef struct
+{
   MmmWindow *window;
   int results;  /* "result-changed" emissions */
   int failures; /* "run-failed" emissions */

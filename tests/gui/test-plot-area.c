@@ -114,7 +114,13 @@ main (int argc, char **argv)
       g_printerr ("cannot run %s: %s\n", setup_path, error.message);
       return 1;
     }
-  g_autoptr (MmmResult) result = mmm_result_new (&run, NULL, 0.0);
+  g_autoptr (GError) result_error = NULL;
+  g_autoptr (MmmResult) result = mmm_result_new (&run, NULL, 0.0, &result_error);
+  if (result == NULL)
+    {
+      g_printerr ("cannot make the result: %s\n", result_error->message);
+      return 1;
+    }
 
   GtkWidget *window = gtk_window_new (GTK_WINDOW_TOPLEVEL);
   GtkWidget *area = mmm_plot_area_new (MMM_PLOT_KIND_MMD);
