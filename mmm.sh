@@ -17,7 +17,7 @@ packages=(
   gcc meson ninja-build pkg-config
   libyaml-dev libcairo2-dev libpango1.0-dev libgtk-3-dev gettext
   xvfb xauth poppler-utils libxml2-utils desktop-file-utils appstream
-  locales fonts-tlwg-loma-otf fonts-dejavu-core
+  locales fonts-tlwg-loma-otf fonts-dejavu-core clang-format git
 )
 
 mmm_log () { printf 'mmm.sh: %s\n' "$*" >&2; }

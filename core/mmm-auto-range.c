@@ -281,8 +281,8 @@ mmm_auto_range_apply (const MmmAutoRange *range, bool force_all, MmmSimulation *
 }
 
 MmmStatus
-mmm_auto_range_prepare (MmmSolver *solver, MmmSimulation *sim, bool force_all,
-                        MmmAutoRange *range, MmmError *error)
+mmm_auto_range_prepare (MmmSolver *solver, MmmSimulation *sim, bool force_all, MmmAutoRange *range,
+                        MmmError *error)
 {
   MmmAutoRange local;
   if (range == NULL)

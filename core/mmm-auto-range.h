@@ -34,10 +34,10 @@ typedef struct
   /* What the scan found (steer input and body slip, deg): the farthest of
    * the two limit points and the two max steady-state points. */
   double delta_reach_deg, beta_reach_deg;
-  int scans;            /* coarse grids solved */
-  bool delta_capped;    /* the cap stopped the growth: the limit may lie beyond */
+  int scans;         /* coarse grids solved */
+  bool delta_capped; /* the cap stopped the growth: the limit may lie beyond */
   bool beta_capped;
-  bool steady_found;    /* a steady-state line was solved in the last scan */
+  bool steady_found;     /* a steady-state line was solved in the last scan */
   int relaxation_points; /* points the relaxation was estimated at */
 } MmmAutoRange;
 

@@ -83,9 +83,8 @@ mmm_kpi_grid_derivatives (const MmmGrid *grid, int j, int k, MmmKpiDerivatives *
       const MmmPoint *a = lo != NULL ? lo : c, *b = hi != NULL ? hi : c;
       if (a == b)
         {
-          const char *why
-              = along_delta ? MMM_N_ ("no valid neighbour along δ")
-                            : MMM_N_ ("no valid neighbour along β");
+          const char *why = along_delta ? MMM_N_ ("no valid neighbour along δ")
+                                        : MMM_N_ ("no valid neighbour along β");
           MmmKpiValue u = mmm_kpi_unavailable (why);
           if (along_delta)
             d->control_nm_per_deg = d->control_cn_per_deg = d->dn_day_iso_beta_nm_per_g

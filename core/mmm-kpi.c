@@ -132,9 +132,8 @@ mmm_kpi_extremes (const MmmKpiJob *in, MmmKpis *kpis, double mgl)
 
   if (lj < 0)
     {
-      const char *why
-          = s > 0 ? MMM_N_ ("no valid point with Ay > 0 on the grid")
-                  : MMM_N_ ("no valid point with Ay < 0 on the grid");
+      const char *why = s > 0 ? MMM_N_ ("no valid point with Ay > 0 on the grid")
+                              : MMM_N_ ("no valid point with Ay < 0 on the grid");
       mmm_kpi_location_unavailable (&kpis->limit, why);
       MmmKpiDerivatives *d = &kpis->limit_derivatives;
       MmmKpiValue u = mmm_kpi_unavailable (why);

@@ -17,7 +17,8 @@ void
 mmm_roll_springs_axle (const MmmRollSprings *s, double track_m, MmmRollSpringsAxle *out)
 {
   double half_t2 = track_m * track_m / 2.0;
-  out->wheel_rate_n_per_m = s->spring_rate_n_per_m * s->spring_motion_ratio * s->spring_motion_ratio;
+  out->wheel_rate_n_per_m
+      = s->spring_rate_n_per_m * s->spring_motion_ratio * s->spring_motion_ratio;
   out->spring_roll_nm_per_rad = out->wheel_rate_n_per_m * half_t2;
   out->arb_rate_n_per_m = s->arb_rate_n_per_m;
   if (s->arb_diameter_m > 0 && s->arb_arm_length_m > 0)
@@ -29,8 +30,7 @@ mmm_roll_springs_axle (const MmmRollSprings *s, double track_m, MmmRollSpringsAx
   double suspension = out->spring_roll_nm_per_rad + out->arb_roll_nm_per_rad;
   /* Springs in series: 1/K = 1/K_susp + 1/K_t; a rigid tyre adds nothing. */
   if (out->tyre_roll_nm_per_rad > 0 && suspension > 0)
-    out->roll_stiffness_nm_per_rad
-        = 1.0 / (1.0 / suspension + 1.0 / out->tyre_roll_nm_per_rad);
+    out->roll_stiffness_nm_per_rad = 1.0 / (1.0 / suspension + 1.0 / out->tyre_roll_nm_per_rad);
   else
     out->roll_stiffness_nm_per_rad = suspension;
 }

@@ -18,12 +18,12 @@
 
 typedef struct
 {
-  double wheel_rate_n_per_m;         /* k_w */
-  double spring_roll_nm_per_rad;     /* K_s */
-  double arb_rate_n_per_m;           /* k_bar at the link (given, or from the geometry) */
-  double arb_roll_nm_per_rad;        /* K_bar */
-  double tyre_roll_nm_per_rad;       /* K_t, 0 when the tyre is rigid */
-  double roll_stiffness_nm_per_rad;  /* K_φ of the axle, in series with the tyres */
+  double wheel_rate_n_per_m;        /* k_w */
+  double spring_roll_nm_per_rad;    /* K_s */
+  double arb_rate_n_per_m;          /* k_bar at the link (given, or from the geometry) */
+  double arb_roll_nm_per_rad;       /* K_bar */
+  double tyre_roll_nm_per_rad;      /* K_t, 0 when the tyre is rigid */
+  double roll_stiffness_nm_per_rad; /* K_φ of the axle, in series with the tyres */
 } MmmRollSpringsAxle;
 
 /* The bar's torsional rate k_θ (N·m/rad of twist) from its geometry; 0 when

@@ -88,8 +88,7 @@ mmm_setup_loader_roll (MmmSetupLoader *l)
                                     "computed from the springs: leave this key out");
   MmmSetupKey axles[2] = { MMM_SETUP_KEY_SPRINGS_FRONT, MMM_SETUP_KEY_SPRINGS_REAR };
   if (l->marks.line[MMM_SETUP_KEY_SPRINGS] == 0)
-    return mmm_setup_loader_missing (l, MMM_SETUP_KEY_SPRINGS,
-                                     " (roll_stiffness_from is springs)");
+    return mmm_setup_loader_missing (l, MMM_SETUP_KEY_SPRINGS, " (roll_stiffness_from is springs)");
   for (int axle = 0; axle < 2; axle++)
     {
       if (l->marks.line[axles[axle]] == 0)
@@ -308,8 +307,8 @@ mmm_setup_load_file (const char *path, MmmSetup *setup, MmmError *error)
     return mmm_error_set (error, MMM_ERROR_IO, NULL, 0, 0, NULL, "path too long: %s", path);
   char *text;
   unsigned long length;
-  MmmStatus status = mmm_file_read_all (path, MMM_SETUP_MAX_FILE_BYTES, "a setup file", &text,
-                                        &length, error);
+  MmmStatus status
+      = mmm_file_read_all (path, MMM_SETUP_MAX_FILE_BYTES, "a setup file", &text, &length, error);
 
   if (status == MMM_OK)
     {

@@ -36,9 +36,9 @@ typedef enum
 } MmmDerived;
 
 static const MmmSetupDerivedInfo mmm_setup_derived[MMM_DERIVED_COUNT + 1] = {
-  [MMM_DERIVED_ROLL_SHARE] = { "derived.roll_stiffness_front_share_pct", "%",
-                               "front share of the total roll stiffness, the total kept", true,
-                               false },
+  [MMM_DERIVED_ROLL_SHARE]
+  = { "derived.roll_stiffness_front_share_pct", "%",
+      "front share of the total roll stiffness, the total kept", true, false },
   [MMM_DERIVED_ROLL_TOTAL] = { "derived.roll_stiffness_total_nm_per_deg", "N·m/deg",
                                "total roll stiffness, the front share kept", true, false },
   [MMM_DERIVED_ACKERMANN] = { "derived.ackermann_factor", "-",
@@ -47,18 +47,18 @@ static const MmmSetupDerivedInfo mmm_setup_derived[MMM_DERIVED_COUNT + 1] = {
   = { "derived.static_toe_front_deg", "deg", "static toe of the front wheel(s)", true, true },
   [MMM_DERIVED_TOE_REAR]
   = { "derived.static_toe_rear_deg", "deg", "static toe of the rear wheel(s)", true, true },
-  [MMM_DERIVED_CAMBER_FRONT] = { "derived.static_camber_front_deg", "deg",
-                                 "static camber of the front wheel(s)", true, true },
-  [MMM_DERIVED_CAMBER_REAR] = { "derived.static_camber_rear_deg", "deg",
-                                "static camber of the rear wheel(s)", true, true },
+  [MMM_DERIVED_CAMBER_FRONT]
+  = { "derived.static_camber_front_deg", "deg", "static camber of the front wheel(s)", true, true },
+  [MMM_DERIVED_CAMBER_REAR]
+  = { "derived.static_camber_rear_deg", "deg", "static camber of the rear wheel(s)", true, true },
   [MMM_DERIVED_PRESSURE]
   = { "derived.tyre_pressure_kpa", "kPa", "inflation pressure of every tyre", true, true },
   [MMM_DERIVED_FRICTION]
   = { "derived.friction_scale", "-", "friction scale of every tyre", true, true },
-  [MMM_DERIVED_CG_HEIGHT] = { "derived.cg_height_m", "m", "CG height (sidecar: of the vehicle)",
-                              true, true },
-  [MMM_DERIVED_AERO_BALANCE] = { "derived.aero_balance_front_pct", "%",
-                                 "front share of the downforce", true, false },
+  [MMM_DERIVED_CG_HEIGHT]
+  = { "derived.cg_height_m", "m", "CG height (sidecar: of the vehicle)", true, true },
+  [MMM_DERIVED_AERO_BALANCE]
+  = { "derived.aero_balance_front_pct", "%", "front share of the downforce", true, false },
   [MMM_DERIVED_SPEED] = { "derived.speed_kph", "km/h", "the run's speed", true, true },
   [MMM_DERIVED_COUNT] = { NULL, NULL, NULL, false, false },
 };
@@ -77,8 +77,7 @@ mmm_setup_derived_alias (MmmDerived d, MmmVehicleType type)
   switch (d)
     {
     case MMM_DERIVED_TOE_FRONT:
-      return car ? "vehicle.alignment.static_toe_front_deg"
-                 : "vehicle.wheels.front.static_toe_deg";
+      return car ? "vehicle.alignment.static_toe_front_deg" : "vehicle.wheels.front.static_toe_deg";
     case MMM_DERIVED_TOE_REAR:
       return car ? "vehicle.alignment.static_toe_rear_deg" : "vehicle.wheels.rear.static_toe_deg";
     case MMM_DERIVED_CAMBER_FRONT:
@@ -99,8 +98,8 @@ static int
 mmm_setup_derived_tyres (MmmVehicleType type, const char *const **sections)
 {
   static const char *const car[] = { "vehicle.tyres.front", "vehicle.tyres.rear" };
-  static const char *const sidecar[] = { "vehicle.wheels.front.tyre", "vehicle.wheels.rear.tyre",
-                                         "vehicle.wheels.side.tyre" };
+  static const char *const sidecar[]
+      = { "vehicle.wheels.front.tyre", "vehicle.wheels.rear.tyre", "vehicle.wheels.side.tyre" };
   *sections = type == MMM_VEHICLE_CAR ? car : sidecar;
   return type == MMM_VEHICLE_CAR ? 2 : 3;
 }
@@ -219,8 +218,8 @@ mmm_setup_derived_set (MmmSetup *setup, MmmDerived d, double value, MmmError *er
         MmmStatus status = mmm_setup_plain_set (
             setup, "vehicle.suspension.roll_stiffness_front_nm_per_deg", front, error);
         if (status == MMM_OK)
-          status = mmm_setup_plain_set (
-              setup, "vehicle.suspension.roll_stiffness_rear_nm_per_deg", total - front, error);
+          status = mmm_setup_plain_set (setup, "vehicle.suspension.roll_stiffness_rear_nm_per_deg",
+                                        total - front, error);
         return status;
       }
     case MMM_DERIVED_ROLL_TOTAL:

@@ -46,4 +46,3 @@ MmmStatus mmm_setup_get_by_path (const MmmSetup *setup, const char *path, double
 /* The unit of path's value as its name gives it (" deg", " km/h", "%", ""),
  * "" when path is unknown. */
 const char *mmm_setup_path_unit (const char *path);
-

@@ -285,8 +285,7 @@ int mmm_setup_sidecar_key_used (const MmmSetup *setup, MmmSetupKey key);
 /* After reading a sidecar: the keys each mass input and tyre model needs, and
  * the defaults that depend on other keys (the passenger's turn positions are
  * the rest position unless given). Errors carry the marks' file and line. */
-MmmStatus mmm_setup_sidecar_complete (MmmSetup *setup, const MmmSetupMarks *marks,
-                                      MmmError *error);
+MmmStatus mmm_setup_sidecar_complete (MmmSetup *setup, const MmmSetupMarks *marks, MmmError *error);
 
 /* The sidecar's consistency (MODEL.md §10: wheels not in a line, the CG
  * inside the wheel triangle, the passenger within the vehicle, tyres read),

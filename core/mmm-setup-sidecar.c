@@ -29,7 +29,7 @@ mmm_setup_section_owner (MmmSetupSection section)
     case MMM_SETUP_SECTION_TYRE_REAR: return 1;
     default:
       return section >= MMM_SETUP_SECTION_SC_WHEELS && section <= MMM_SETUP_SECTION_SC_DRIVE ? 2
-                                                                                              : 0;
+                                                                                             : 0;
     }
 }
 
@@ -108,8 +108,8 @@ mmm_setup_sidecar_key_used (const MmmSetup *setup, MmmSetupKey key)
 }
 
 static MmmStatus mmm_setup_sidecar_fail (const MmmSetupMarks *marks, MmmError *error,
-                                         MmmStatus status, MmmSetupKey key, const char *format,
-                                         ...) __attribute__ ((format (printf, 5, 6)));
+                                         MmmStatus status, MmmSetupKey key, const char *format, ...)
+    __attribute__ ((format (printf, 5, 6)));
 
 /* An error about key, at its line (or its nearest given section's) when marks
  * is not NULL. */

@@ -113,9 +113,9 @@ static const MmmSetupEnumName mmm_setup_tyre_mirrors[] = {
   [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_INNER] = MMM_SETUP_NUMBER (                                  \
       "arb_inner_diameter_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_inner_diameter_m),     \
       .unit = MMM_SETUP_UNIT_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),                           \
-  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_LENGTH] = MMM_SETUP_NUMBER (                                 \
-      "arb_length_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_length_m),                     \
-      .unit = MMM_SETUP_UNIT_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),                           \
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_LENGTH]                                                      \
+      = MMM_SETUP_NUMBER ("arb_length_mm", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_length_m), \
+                          .unit = MMM_SETUP_UNIT_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE),       \
   [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_SHEAR] = MMM_SETUP_NUMBER (                                  \
       "arb_shear_modulus_gpa", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_shear_modulus_pa),     \
       .unit = MMM_SETUP_UNIT_GPA, .range = MMM_SETUP_RANGE_POSITIVE),                              \
@@ -125,10 +125,10 @@ static const MmmSetupEnumName mmm_setup_tyre_mirrors[] = {
   [MMM_SETUP_KEY_SPRINGS_##AXLE##_ARB_MOTION_RATIO] = MMM_SETUP_NUMBER (                           \
       "arb_motion_ratio", SPRINGS_##AXLE, MMM_SETUP_SPRINGS (axle, arb_motion_ratio),              \
       .range = MMM_SETUP_RANGE_POSITIVE),                                                          \
-  [MMM_SETUP_KEY_SPRINGS_##AXLE##_TYRE_RATE] = MMM_SETUP_NUMBER (                                  \
-      "tyre_vertical_stiffness_n_per_mm", SPRINGS_##AXLE,                                          \
-      MMM_SETUP_SPRINGS (axle, tyre_vertical_stiffness_n_per_m), .unit = MMM_SETUP_UNIT_N_PER_MM,  \
-      .range = MMM_SETUP_RANGE_NON_NEGATIVE)
+  [MMM_SETUP_KEY_SPRINGS_##AXLE##_TYRE_RATE]                                                       \
+      = MMM_SETUP_NUMBER ("tyre_vertical_stiffness_n_per_mm", SPRINGS_##AXLE,                      \
+                          MMM_SETUP_SPRINGS (axle, tyre_vertical_stiffness_n_per_m),               \
+                          .unit = MMM_SETUP_UNIT_N_PER_MM, .range = MMM_SETUP_RANGE_NON_NEGATIVE)
 
 #include "mmm-setup-sidecar-table.h"
 
@@ -195,10 +195,10 @@ static const MmmSetupKeyInfo mmm_setup_keys[MMM_SETUP_KEY_COUNT] = {
                                                         MMM_SETUP_CAR (roll_centre_height_front_m)),
   [MMM_SETUP_KEY_ROLL_CENTRE_REAR] = MMM_SETUP_NUMBER ("roll_centre_height_rear_m", SUSPENSION,
                                                        MMM_SETUP_CAR (roll_centre_height_rear_m)),
-  [MMM_SETUP_KEY_ROLL_STIFFNESS_FRONT] = MMM_SETUP_NUMBER (
-      "roll_stiffness_front_nm_per_deg", SUSPENSION,
-      MMM_SETUP_CAR (roll_stiffness_front_nm_per_rad), .unit = MMM_SETUP_UNIT_NM_PER_DEG,
-      .range = MMM_SETUP_RANGE_NON_NEGATIVE),
+  [MMM_SETUP_KEY_ROLL_STIFFNESS_FRONT]
+  = MMM_SETUP_NUMBER ("roll_stiffness_front_nm_per_deg", SUSPENSION,
+                      MMM_SETUP_CAR (roll_stiffness_front_nm_per_rad),
+                      .unit = MMM_SETUP_UNIT_NM_PER_DEG, .range = MMM_SETUP_RANGE_NON_NEGATIVE),
   [MMM_SETUP_KEY_ROLL_STIFFNESS_REAR] = MMM_SETUP_NUMBER (
       "roll_stiffness_rear_nm_per_deg", SUSPENSION, MMM_SETUP_CAR (roll_stiffness_rear_nm_per_rad),
       .unit = MMM_SETUP_UNIT_NM_PER_DEG, .range = MMM_SETUP_RANGE_NON_NEGATIVE),

@@ -43,10 +43,10 @@ mmm_sidecar_kpi_compute (const MmmKpiInputs *inputs, MmmSidecarKpis *kpis, MmmEr
   if (status != MMM_OK)
     return status;
 
-  kpis->grip_ratio_limit = mmm_sidecar_kpi_ratio (&kpis->left.limit.ay_mps2,
-                                                  &kpis->right.limit.ay_mps2);
-  kpis->grip_ratio_steady = mmm_sidecar_kpi_ratio (&kpis->left.steady.ay_mps2,
-                                                   &kpis->right.steady.ay_mps2);
+  kpis->grip_ratio_limit
+      = mmm_sidecar_kpi_ratio (&kpis->left.limit.ay_mps2, &kpis->right.limit.ay_mps2);
+  kpis->grip_ratio_steady
+      = mmm_sidecar_kpi_ratio (&kpis->left.steady.ay_mps2, &kpis->right.steady.ay_mps2);
   mmm_sidecar_trim_solve (inputs->solver, &kpis->trim);
 
   const MmmSolver *solver = inputs->solver;
@@ -58,8 +58,8 @@ mmm_sidecar_kpi_compute (const MmmKpiInputs *inputs, MmmSidecarKpis *kpis, MmmEr
       int wheel = -1;
       bool found
           = mmm_sidecar_model_tip_limit (sc, solver->terms.downforce_n, side ? -1 : 1, &ay, &wheel);
-      MmmKpiValue v = found ? mmm_kpi_value (ay)
-                            : mmm_kpi_unavailable (MMM_N_ ("no wheel lifts below 5 g"));
+      MmmKpiValue v
+          = found ? mmm_kpi_value (ay) : mmm_kpi_unavailable (MMM_N_ ("no wheel lifts below 5 g"));
       MmmKpiValue vg = found ? mmm_kpi_value (ay / g) : v;
       if (side == 0)
         kpis->tip_limit_left_mps2 = v, kpis->tip_limit_left_g = vg,

@@ -10,8 +10,8 @@
 
 #define MMM_DEG (M_PI / 180.0)
 
-static const char *const mmm_sidecar_wheel_names[MMM_SIDECAR_N_WHEELS] = { "front", "rear",
-                                                                           "side" };
+static const char *const mmm_sidecar_wheel_names[MMM_SIDECAR_N_WHEELS]
+    = { "front", "rear", "side" };
 
 const char *
 mmm_sidecar_wheel_name (int wheel)
@@ -81,9 +81,8 @@ mmm_sidecar_model_vehicle_mass (MmmSidecarModel *sc, MmmError *error)
   const double kg[MMM_SIDECAR_N_WHEELS]
       = { p->corner_front_kg, p->corner_rear_kg, p->corner_side_kg };
   double m_w, x_w, y_w;
-  MmmStatus status
-      = mmm_sidecar_cg_from_corner_weights (sc->wheel_x_m, sc->wheel_y_m, kg, &m_w, &x_w, &y_w,
-                                            error);
+  MmmStatus status = mmm_sidecar_cg_from_corner_weights (sc->wheel_x_m, sc->wheel_y_m, kg, &m_w,
+                                                         &x_w, &y_w, error);
   if (status != MMM_OK)
     return status;
   if (p->corner_crew_on_board)
@@ -168,10 +167,10 @@ mmm_sidecar_model_check_cg (const MmmSidecarModel *sc, MmmError *error)
         {
           /* The front-rear edge is crossed sideways, the others mostly fore-aft. */
           bool lateral = (i == MMM_SIDECAR_FRONT && j == MMM_SIDECAR_REAR);
-          const char *key = sc->params.mass_input == MMM_SIDECAR_MASS_CG
-                                ? (lateral ? "vehicle.masses.vehicle_cg_y_m"
-                                           : "vehicle.masses.vehicle_cg_x_m")
-                                : "vehicle.masses.passenger.rest.y_m";
+          const char *key
+              = sc->params.mass_input == MMM_SIDECAR_MASS_CG
+                    ? (lateral ? "vehicle.masses.vehicle_cg_y_m" : "vehicle.masses.vehicle_cg_x_m")
+                    : "vehicle.masses.passenger.rest.y_m";
           return mmm_error_set (error, MMM_ERROR_RANGE, NULL, 0, 0, key,
                                 "the CG with the passenger at rest, (x %.4g m, y %.4g m), lies "
                                 "outside the triangle of the three wheels (beyond the %s-%s "
@@ -256,12 +255,10 @@ mmm_sidecar_model_init (MmmSidecarModel *sc, const MmmSidecarParams *params, Mmm
     }
   if (!(p->handlebar_ratio > 0))
     return mmm_sidecar_range (error, "vehicle.chassis.handlebar_ratio",
-                              "the handlebar ratio must be positive (is %g)",
-                              p->handlebar_ratio);
+                              "the handlebar ratio must be positive (is %g)", p->handlebar_ratio);
   if (!(p->vehicle_cg_height_m > 0))
     return mmm_sidecar_range (error, "vehicle.masses.vehicle_cg_height_m",
-                              "the CG height must be positive (is %g m)",
-                              p->vehicle_cg_height_m);
+                              "the CG height must be positive (is %g m)", p->vehicle_cg_height_m);
   if (!(p->air_density_kg_per_m3 >= 0))
     return mmm_sidecar_range (error, "vehicle.aerodynamics.air_density_kg_per_m3",
                               "the air density must not be negative (is %g)",

@@ -33,16 +33,16 @@ enum
 /* Constants derived once from MmmSidecarParams. */
 typedef struct
 {
-  MmmSidecarParams params;             /* copy (tyre data included) */
+  MmmSidecarParams params;                /* copy (tyre data included) */
   double wheel_x_m[MMM_SIDECAR_N_WHEELS]; /* contact patches, chassis frame */
   double wheel_y_m[MMM_SIDECAR_N_WHEELS];
-  double vehicle_mass_kg;              /* m_v with the driver (resolved from corner weights) */
+  double vehicle_mass_kg; /* m_v with the driver (resolved from corner weights) */
   double vehicle_x_m, vehicle_y_m, vehicle_h_m;
-  double mass_kg;                      /* m = m_v + m_p */
+  double mass_kg;                                     /* m = m_v + m_p */
   double static_cg_x_m, static_cg_y_m, static_cg_h_m; /* passenger at rest */
-  bool left[MMM_SIDECAR_N_WHEELS];     /* y_i >= y_cg at the static CG, decided once */
-  double load_inverse[3][3];           /* inverse of the 3x3 load equations' matrix */
-  double wheelbase_m;                  /* |x_front - x_rear|, the length in C_N */
+  bool left[MMM_SIDECAR_N_WHEELS]; /* y_i >= y_cg at the static CG, decided once */
+  double load_inverse[3][3];       /* inverse of the 3x3 load equations' matrix */
+  double wheelbase_m;              /* |x_front - x_rear|, the length in C_N */
 } MmmSidecarModel;
 
 /* The masses at one lateral acceleration (chassis frame). */

@@ -78,8 +78,7 @@ mmm_sidecar_trim_solve (const MmmSolver *solver, MmmSidecarTrim *trim)
       double det = j11 * j22 - j12 * j21;
       if (!(fabs (det) > 0) || !isfinite (det))
         {
-          trim->reason
-              = MMM_N_ ("the diagram is singular at the trim (∂(Ay, N)/∂(δ, β) = 0)");
+          trim->reason = MMM_N_ ("the diagram is singular at the trim (∂(Ay, N)/∂(δ, β) = 0)");
           return;
         }
       double dd = -(j22 * ay - j12 * n) / det;

@@ -11,16 +11,16 @@
 typedef struct
 {
   bool available;
-  const char *reason;   /* static English text when not available */
-  double delta_deg;     /* steer input at the trim */
-  double beta_deg;      /* body slip at the trim */
-  double ay_mps2;       /* residual Ay (|.| small) */
-  double n_nm;          /* residual N */
-  int newton_steps;     /* 2-D Newton steps taken */
-  MmmPoint point;       /* the solve at the trim */
-  bool pull_available;  /* the solve at δ = β = 0 converged */
-  double pull_n_nm;     /* N at δ = β = 0: > 0 pulls left */
-  double pull_ay_mps2;  /* Ay there */
+  const char *reason;  /* static English text when not available */
+  double delta_deg;    /* steer input at the trim */
+  double beta_deg;     /* body slip at the trim */
+  double ay_mps2;      /* residual Ay (|.| small) */
+  double n_nm;         /* residual N */
+  int newton_steps;    /* 2-D Newton steps taken */
+  MmmPoint point;      /* the solve at the trim */
+  bool pull_available; /* the solve at δ = β = 0 converged */
+  double pull_n_nm;    /* N at δ = β = 0: > 0 pulls left */
+  double pull_ay_mps2; /* Ay there */
   MmmPoint pull_point;
 } MmmSidecarTrim;
 

@@ -39,7 +39,7 @@ typedef struct
 {
   int n_points;
   MmmSteadyStatePoint *points; /* ascending δ, owned */
-  int trim_index;              /* the straight-line trim (δ = 0; a sidecar: its trim, MODEL.md §10) */
+  int trim_index; /* the straight-line trim (δ = 0; a sidecar: its trim, MODEL.md §10) */
   /* Why the line stops on the positive-δ (left-turn) and negative-δ side:
    * static English strings. */
   const char *end_reason_positive;

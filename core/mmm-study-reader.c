@@ -123,7 +123,8 @@ mmm_study_values (MmmStudyReader *r, const yaml_node_t *node, const char *field,
                   MmmStudyParameter *param)
 {
   if (node->type != YAML_SEQUENCE_NODE)
-    return mmm_study_fail (r, MMM_ERROR_TYPE, node, field, "expected a list of numbers [a, b, ...]");
+    return mmm_study_fail (r, MMM_ERROR_TYPE, node, field,
+                           "expected a list of numbers [a, b, ...]");
   int n = (int)(node->data.sequence.items.top - node->data.sequence.items.start);
   if (n == 0)
     return mmm_study_fail (r, MMM_ERROR_RANGE, node, field, "the list of values is empty");
@@ -215,8 +216,8 @@ mmm_study_parameter (MmmStudyReader *r, const yaml_node_t *node, const char *fie
   if (label != NULL && mmm_study_scalar (label) != NULL)
     snprintf (param->label, sizeof param->label, "%s", mmm_study_scalar (label));
   else
-    snprintf (param->label, sizeof param->label, "%.100s%s%.20s%s", param->path, unit[0] ? " (" : "",
-              unit[0] == ' ' ? unit + 1 : unit, unit[0] ? ")" : "");
+    snprintf (param->label, sizeof param->label, "%.100s%s%.20s%s", param->path,
+              unit[0] ? " (" : "", unit[0] == ' ' ? unit + 1 : unit, unit[0] ? ")" : "");
   yaml_node_t *offset = mmm_study_get (r, node, "offset");
   if (offset != NULL)
     {
@@ -282,7 +283,8 @@ mmm_study_sweeps (MmmStudyReader *r, const yaml_node_t *node)
       char field[MMM_ERROR_FIELD_MAX];
       snprintf (field, sizeof field, "sweeps[%d]", i);
       if (s->type != YAML_MAPPING_NODE)
-        return mmm_study_fail (r, MMM_ERROR_TYPE, s, field, "expected {name: ..., parameters: [...]}");
+        return mmm_study_fail (r, MMM_ERROR_TYPE, s, field,
+                               "expected {name: ..., parameters: [...]}");
       MmmStatus status = mmm_study_check_keys (r, s, field, keys);
       if (status != MMM_OK)
         return status;
@@ -320,8 +322,7 @@ mmm_study_kpis (MmmStudyReader *r, const yaml_node_t *node)
     return mmm_study_fail (r, MMM_ERROR_TYPE, node, "kpis", "expected a list of KPI names");
   int n = (int)(node->data.sequence.items.top - node->data.sequence.items.start);
   if (n > MMM_STUDY_MAX_KPIS)
-    return mmm_study_fail (r, MMM_ERROR_RANGE, node, "kpis", "at most %d KPIs",
-                           MMM_STUDY_MAX_KPIS);
+    return mmm_study_fail (r, MMM_ERROR_RANGE, node, "kpis", "at most %d KPIs", MMM_STUDY_MAX_KPIS);
   for (int i = 0; i < n; i++)
     {
       yaml_node_t *k = yaml_document_get_node (&r->doc, node->data.sequence.items.start[i]);
@@ -537,8 +538,8 @@ mmm_study_load_file (const char *path, MmmStudy *study, MmmError *error)
   memset (study, 0, sizeof *study);
   char *text;
   unsigned long n;
-  MmmStatus status = mmm_file_read_all (path, MMM_STUDY_MAX_FILE_BYTES, "a study file", &text, &n,
-                                        error);
+  MmmStatus status
+      = mmm_file_read_all (path, MMM_STUDY_MAX_FILE_BYTES, "a study file", &text, &n, error);
   if (status != MMM_OK)
     return status;
   char dir[1024];

@@ -50,8 +50,8 @@ mmm_study_variant_value (const MmmStudySweep *sweep, int v, int p)
 }
 
 MmmStatus
-mmm_study_variant_setup (const MmmStudy *study, const MmmStudySweep *sweep, int v,
-                         MmmSetup *setup, MmmError *error)
+mmm_study_variant_setup (const MmmStudy *study, const MmmStudySweep *sweep, int v, MmmSetup *setup,
+                         MmmError *error)
 {
   MmmStatus status = mmm_setup_copy (setup, &study->base);
   if (status != MMM_OK)
@@ -67,8 +67,7 @@ mmm_study_variant_setup (const MmmStudy *study, const MmmStudySweep *sweep, int 
         {
           /* Name the study's parameter and value, not only the setup key. */
           char message[MMM_ERROR_MESSAGE_MAX], field[MMM_ERROR_FIELD_MAX];
-          snprintf (message, sizeof message, "%.200s = %g: %.280s", param->path, x,
-                    error->message);
+          snprintf (message, sizeof message, "%.200s = %g: %.280s", param->path, x, error->message);
           snprintf (field, sizeof field, "%s", error->field);
           mmm_error_set (error, status, study->file, param->line, 0, field, "%s", message);
         }

@@ -26,13 +26,13 @@
 
 typedef struct
 {
-  char path[128];   /* setup key path or derived.* (mmm-setup-path.h) */
-  char label[128];  /* axis and column label: "label" key, or the path */
-  bool offset;      /* values are added to the base setup's value */
-  double base;      /* the base setup's value at path (file units) */
+  char path[128];  /* setup key path or derived.* (mmm-setup-path.h) */
+  char label[128]; /* axis and column label: "label" key, or the path */
+  bool offset;     /* values are added to the base setup's value */
+  double base;     /* the base setup's value at path (file units) */
   int n_values;
-  double *values;   /* n_values, in file units (offsets when offset), owned */
-  int line;         /* 1-based line of the parameter in the study file */
+  double *values; /* n_values, in file units (offsets when offset), owned */
+  int line;       /* 1-based line of the parameter in the study file */
 } MmmStudyParameter;
 
 typedef struct
@@ -45,21 +45,21 @@ typedef struct
 
 typedef struct
 {
-  char path[128];   /* setup key path, e.g. "simulation.delta_deg.step" */
-  double value;     /* file units */
-  bool is_auto;     /* "auto" for simulation.delta_deg, beta_deg or relaxation */
+  char path[128]; /* setup key path, e.g. "simulation.delta_deg.step" */
+  double value;   /* file units */
+  bool is_auto;   /* "auto" for simulation.delta_deg, beta_deg or relaxation */
   int line;
 } MmmStudyOverride;
 
 typedef struct
 {
-  char name[256];            /* "name" key, or the file's base name */
-  char file[1024];           /* the study file as given */
-  char setup_file[1024];     /* "setup" as written */
-  MmmSetup base;             /* the base setup with the overrides applied */
+  char name[256];        /* "name" key, or the file's base name */
+  char file[1024];       /* the study file as given */
+  char setup_file[1024]; /* "setup" as written */
+  MmmSetup base;         /* the base setup with the overrides applied */
   int n_sweeps;
   MmmStudySweep sweeps[MMM_STUDY_MAX_SWEEPS];
-  bool one_at_a_time;        /* written with "sweeps:" */
+  bool one_at_a_time; /* written with "sweeps:" */
   int n_kpis;
   char kpis[MMM_STUDY_MAX_KPIS][64]; /* as written */
   int kpi_lines[MMM_STUDY_MAX_KPIS];

@@ -6,18 +6,24 @@
 #include "mmm-cli.h"
 #include "mmm-config.h"
 
-typedef struct {
+typedef struct
+{
   const char *name;
   int (*main) (int argc, char **argv);
   const char *summary;
 } MmmCliCommand;
 
 static const MmmCliCommand mmm_cli_commands[] = {
-  { "tyre", mmm_cli_tyre_main, "tyre info|eval|curve FILE.tir ...  inspect and evaluate a .tir file" },
-  { "run", mmm_cli_run_main, "run SETUP.yaml [--speed-kph V] [--delta A:S:B] [--beta A:S:B] [--out DIR]  solve a diagram" },
-  { "compare", mmm_cli_compare_main, "compare BASE.yaml VARIANT.yaml... --out DIR [--speed-kph V,...]  overlay runs, KPI deltas" },
-  { "report", mmm_cli_report_main, "report SETUP.yaml --out FILE.pdf [--speed-kph V]  printable PDF report" },
-  { "study", mmm_cli_study_main, "study STUDY.yaml --out DIR [--threads N]  sweep parameters, KPI plots" },
+  { "tyre", mmm_cli_tyre_main,
+    "tyre info|eval|curve FILE.tir ...  inspect and evaluate a .tir file" },
+  { "run", mmm_cli_run_main,
+    "run SETUP.yaml [--speed-kph V] [--delta A:S:B] [--beta A:S:B] [--out DIR]  solve a diagram" },
+  { "compare", mmm_cli_compare_main,
+    "compare BASE.yaml VARIANT.yaml... --out DIR [--speed-kph V,...]  overlay runs, KPI deltas" },
+  { "report", mmm_cli_report_main,
+    "report SETUP.yaml --out FILE.pdf [--speed-kph V]  printable PDF report" },
+  { "study", mmm_cli_study_main,
+    "study STUDY.yaml --out DIR [--threads N]  sweep parameters, KPI plots" },
   { "bench", mmm_cli_bench_main, "bench                          time the tyre model and solver" },
 };
 

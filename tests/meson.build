@@ -14,3 +14,7 @@ subdir('gui')
 subdir('plot')
 subdir('export')
 subdir('study')
+
+# STYLE.md: CI checks formatting.
+test('format', find_program('bash'), args: [files('check-format.sh')],
+  env: mmm_test_env, suite: 'style')

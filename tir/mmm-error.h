@@ -7,7 +7,8 @@
 
 #include <stdarg.h>
 
-typedef enum {
+typedef enum
+{
   MMM_OK = 0,
   MMM_ERROR_IO,          /* file could not be opened or read */
   MMM_ERROR_SYNTAX,      /* text that is not valid in the file format */
@@ -26,7 +27,8 @@ typedef enum {
 #define MMM_ERROR_FIELD_MAX 128
 #define MMM_ERROR_MESSAGE_MAX 512
 
-typedef struct {
+typedef struct
+{
   MmmStatus status;
   char file[MMM_ERROR_PATH_MAX];       /* file the problem is in, "" if none */
   int line;                            /* 1-based, 0 if not known */
@@ -37,8 +39,8 @@ typedef struct {
 
 /* Fills *error (when error is not NULL) and returns status, so callers can write
  * `return mmm_error_set (error, MMM_ERROR_RANGE, ...);`. file and field may be NULL. */
-MmmStatus mmm_error_set (MmmError *error, MmmStatus status, const char *file, int line,
-                         int column, const char *field, const char *format, ...)
+MmmStatus mmm_error_set (MmmError *error, MmmStatus status, const char *file, int line, int column,
+                         const char *field, const char *format, ...)
     __attribute__ ((format (printf, 7, 8)));
 
 void mmm_error_clear (MmmError *error);

@@ -81,8 +81,8 @@ mmm_mf61_libm_pow (double x, double y)
 }
 
 /* atan nodes: |x| rounded to 5 significant bits, from 2^-10 up to 2^11. */
-#define MMM_MF61_ATAN_RAW_MIN ((uint64_t) (1023 - 10) << 4)
-#define MMM_MF61_ATAN_RAW_MAX ((uint64_t) (1023 + 11) << 4)
+#define MMM_MF61_ATAN_RAW_MIN ((uint64_t)(1023 - 10) << 4)
+#define MMM_MF61_ATAN_RAW_MAX ((uint64_t)(1023 + 11) << 4)
 
 /* atan(c) for the nodes c = 2^e (1 + j/16), e = -10..10, j = 0..15, correctly
  * rounded (computed to 60 digits); entry 0 is the node c = 0. */
@@ -189,13 +189,13 @@ mmm_mf61_atan (double x)
   memcpy (&bits, &a, sizeof bits);
   /* Rounding the bit pattern at bit 47 rounds |x| to 5 significant bits, carries
    * into the exponent included; the top 16 bits are then the node, exactly. */
-  uint64_t raw = (bits + ((uint64_t) 1 << 47)) >> 48;
+  uint64_t raw = (bits + ((uint64_t)1 << 47)) >> 48;
   if (raw >= MMM_MF61_ATAN_RAW_MAX)
     return mmm_mf61_libm_atan (x); /* |x| > 2^11, infinities, NaN: rare, leave them to libm */
   /* Below 2^-10 the node is 0 (t = |x|). Integer selects: no branch. */
   int in_table = raw >= MMM_MF61_ATAN_RAW_MIN;
   uint64_t node_bits = in_table ? raw << 48 : 0;
-  unsigned index = in_table ? (unsigned) (raw - MMM_MF61_ATAN_RAW_MIN) + 1 : 0;
+  unsigned index = in_table ? (unsigned)(raw - MMM_MF61_ATAN_RAW_MIN) + 1 : 0;
   double c;
   memcpy (&c, &node_bits, sizeof c);
   /* atan(a) = atan(c) + atan(t) with |t| <= 1/64 (2^-10 for the zero node), so
@@ -216,10 +216,10 @@ mmm_mf61_sin_reduced (double r)
   double z = r * r;
   double z2 = z * z;
   double z4 = z2 * z2;
-  double a = -1.0 / 6 + z * (1.0 / 120);                                 /* r^3, r^5 */
-  double b = -1.0 / 5040 + z * (1.0 / 362880);                           /* r^7, r^9 */
-  double c = -1.0 / 39916800 + z * (1.0 / 6227020800.0);                 /* r^11, r^13 */
-  double d = -1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0);    /* r^15, r^17 */
+  double a = -1.0 / 6 + z * (1.0 / 120);                                       /* r^3, r^5 */
+  double b = -1.0 / 5040 + z * (1.0 / 362880);                                 /* r^7, r^9 */
+  double c = -1.0 / 39916800 + z * (1.0 / 6227020800.0);                       /* r^11, r^13 */
+  double d = -1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0);           /* r^15, r^17 */
   double e = -1.0 / 121645100408832000.0 + z * (1.0 / 51090942171709440000.0); /* r^19, r^21 */
   double poly = (a + z2 * b) + z4 * ((c + z2 * d) + z4 * e);
   return r + r * z * poly;
@@ -231,11 +231,11 @@ mmm_mf61_cos_reduced (double r)
   double z = r * r;
   double z2 = z * z;
   double z4 = z2 * z2;
-  double a = 1.0 / 24 + z * (-1.0 / 720);                                /* r^4, r^6 */
-  double b = 1.0 / 40320 + z * (-1.0 / 3628800);                         /* r^8, r^10 */
-  double c = 1.0 / 479001600 + z * (-1.0 / 87178291200.0);               /* r^12, r^14 */
-  double d = 1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0);  /* r^16, r^18 */
-  double e = 1.0 / 2432902008176640000.0;                                /* r^20 */
+  double a = 1.0 / 24 + z * (-1.0 / 720);                              /* r^4, r^6 */
+  double b = 1.0 / 40320 + z * (-1.0 / 3628800);                       /* r^8, r^10 */
+  double c = 1.0 / 479001600 + z * (-1.0 / 87178291200.0);             /* r^12, r^14 */
+  double d = 1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0); /* r^16, r^18 */
+  double e = 1.0 / 2432902008176640000.0;                              /* r^20 */
   double poly = (a + z2 * b) + z4 * ((c + z2 * d) + z4 * e);
   return 1.0 - (0.5 * z - z2 * poly);
 }
@@ -339,8 +339,8 @@ mmm_mf61_exp (double x)
   double poly = (a + z * b) + z2 * (c + z * d) + z4 * (e + z * f);
   double expm1_r = r + z * poly;
   /* 2^k, |k| <= 1010: a normal number built from its exponent bits */
-  int64_t ki = (int64_t) k;
-  uint64_t scale_bits = (uint64_t) (ki + 1023) << 52;
+  int64_t ki = (int64_t)k;
+  uint64_t scale_bits = (uint64_t)(ki + 1023) << 52;
   double scale;
   memcpy (&scale, &scale_bits, sizeof scale);
   return (1.0 + expm1_r) * scale;
@@ -357,8 +357,8 @@ mmm_mf61_log (double x)
    * adding the distance from sqrt(1/2)'s bits to 1.0's carries into the
    * exponent field exactly at the binade boundaries sqrt(2^(2j+1)). */
   const uint64_t offset = UINT64_C (0x3ff0000000000000) - UINT64_C (0x3fe6a09e667f3bcd);
-  int64_t e = (int64_t) ((bits + offset) >> 52) - 1023;
-  uint64_t m_bits = bits - ((uint64_t) e << 52);
+  int64_t e = (int64_t)((bits + offset) >> 52) - 1023;
+  uint64_t m_bits = bits - ((uint64_t)e << 52);
   double m;
   memcpy (&m, &m_bits, sizeof m);
   double f = m - 1.0;
@@ -373,7 +373,7 @@ mmm_mf61_log (double x)
   double g = 2.0 / 19 + z * (2.0 / 21);
   double r = z * ((a + z2 * b) + z4 * ((c + z2 * d) + z4 * g));
   double log_m = f - s * (f - r);
-  double ed = (double) e;
+  double ed = (double)e;
   return ed * MMM_MF61_LN2_HI + (ed * MMM_MF61_LN2_LO + log_m);
 }
 

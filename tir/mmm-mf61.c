@@ -44,7 +44,7 @@ mmm_mf61_eps (double x)
 static MMM_MF61_INLINE double
 mmm_mf61_sign0 (double x)
 {
-  return (double) ((x > 0) - (x < 0));
+  return (double)((x > 0) - (x < 0));
 }
 
 /* The argument of the Magic Formula's outer atan: Bx - E (Bx - atan(Bx)).
@@ -163,7 +163,8 @@ mmm_mf61_prepare (MmmMf61Tyre *tyre, const MmmTirParams *params)
 }
 
 /* The operating point as the equations see it, after options and limits. */
-typedef struct {
+typedef struct
+{
   double fz;      /* load for the forces: clamped to FZMAX with limits on */
   double fz_mz;   /* load in Dt and Dr: at least FZMIN with limits on (MFeval Fz_lowLimit) */
   double fz_u;    /* load as given (MFeval uFz): My uses it even with limits on */
@@ -171,31 +172,33 @@ typedef struct {
   double kappa_u; /* slip as given: My's low-speed blend uses it */
   double alpha;
   double gamma;
-  double p;       /* inflation pressure, Pa */
+  double p; /* inflation pressure, Pa */
   double vx;
-  double smooth;  /* low-speed reduction of the shifts (1 = none) */
+  double smooth; /* low-speed reduction of the shifts (1 = none) */
   bool limits;
-  double dfz;     /* 4.E2a */
-  double dpi;     /* 4.E2b */
+  double dfz; /* 4.E2a */
+  double dpi; /* 4.E2b */
 } MmmMf61Point;
 
 /* The parts of 4.E22-E30 that depend on load and pressure but not on camber,
  * computed once for the two lateral evaluations (real camber and zero camber). */
-typedef struct {
-  double kya_scale;   /* PKY1 Fz0' (1 + PPY1 dpi) LKY */
-  double kya_num;     /* Fz/Fz0'; 4.E25's atan argument is kya_num / (kya_den (PKY2 + PKY5 g^2)) */
-  double kya_den;     /* 1 + PPY2 dpi */
-  double kyg0;        /* 4.E30 */
-  double shy0;        /* (PHY1 + PHY2 dfz) LHY */
-  double svy0;        /* Fz (PVY1 + PVY2 dfz) LVY LMUY' */
-  double svyg_per_g;  /* 4.E28 divided by gamma */
-  double muy0;        /* 4.E23 without the camber factor */
-  double ey0;         /* (PEY1 + PEY2 dfz) LEY */
+typedef struct
+{
+  double kya_scale;  /* PKY1 Fz0' (1 + PPY1 dpi) LKY */
+  double kya_num;    /* Fz/Fz0'; 4.E25's atan argument is kya_num / (kya_den (PKY2 + PKY5 g^2)) */
+  double kya_den;    /* 1 + PPY2 dpi */
+  double kyg0;       /* 4.E30 */
+  double shy0;       /* (PHY1 + PHY2 dfz) LHY */
+  double svy0;       /* Fz (PVY1 + PVY2 dfz) LVY LMUY' */
+  double svyg_per_g; /* 4.E28 divided by gamma */
+  double muy0;       /* 4.E23 without the camber factor */
+  double ey0;        /* (PEY1 + PEY2 dfz) LEY */
 } MmmMf61LateralLoad;
 
 /* Pure lateral slip at one camber, up to the Magic Formula's arguments: the
  * curve itself (4.E19) is evaluated in mmm_mf61_eval_core, beside the others. */
-typedef struct {
+typedef struct
+{
   double muy, kya, shy, svy, by;
   double alphay, dy, ey; /* 4.E20, 4.E22, 4.E24 */
 } MmmMf61Lateral;
@@ -255,11 +258,11 @@ mmm_mf61_lateral (const MmmMf61Tyre *tyre, const MmmMf61Point *pt, const MmmMf61
   else
     {
       double g2 = gamma * gamma;
-      kya = l->kya_scale * (1 - p->PKY3 * fabs (gamma)) * kya_shape; /* 4.E25 */
-      double svyg = l->svyg_per_g * gamma;                          /* 4.E28 */
+      kya = l->kya_scale * (1 - p->PKY3 * fabs (gamma)) * kya_shape;         /* 4.E25 */
+      double svyg = l->svyg_per_g * gamma;                                   /* 4.E28 */
       shy = l->shy0 + (l->kyg0 * gamma - svyg) / (kya + mmm_mf61_eps (kya)); /* 4.E27 */
       svy = l->svy0 + svyg;                                                  /* 4.E29 */
-      muy = l->muy0 * (1 - p->PDY3 * g2);                                   /* 4.E23 */
+      muy = l->muy0 * (1 - p->PDY3 * g2);                                    /* 4.E23 */
       ey_camber = p->PEY3 + p->PEY4 * gamma;
     }
   shy *= pt->smooth;
@@ -477,13 +480,13 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
   /* Pure longitudinal force Fx0, 4.E10-E18 */
   double mux = (p->PDX1 + p->PDX2 * dfz) * (1 + p->PPX3 * dpi + p->PPX4 * dpi * dpi)
                * (1 - p->PDX3 * g2) * tyre->lmux_star; /* 4.E13 */
-  double dx = mux * fz;                               /* 4.E12 */
+  double dx = mux * fz;                                /* 4.E12 */
   double kxk = fz * (p->PKX1 + p->PKX2 * dfz) * (p->PKX3 != 0 ? mmm_mf61_exp (p->PKX3 * dfz) : 1.0)
-               * (1 + p->PPX1 * dpi + p->PPX2 * dpi * dpi) * p->LKX; /* 4.E15 */
-  double bx = kxk / (tyre->cx * dx + mmm_mf61_eps (dx)); /* 4.E16 */
-  double shx = (p->PHX1 + p->PHX2 * dfz) * p->LHX * pt.smooth;             /* 4.E17 */
+               * (1 + p->PPX1 * dpi + p->PPX2 * dpi * dpi) * p->LKX;                   /* 4.E15 */
+  double bx = kxk / (tyre->cx * dx + mmm_mf61_eps (dx));                               /* 4.E16 */
+  double shx = (p->PHX1 + p->PHX2 * dfz) * p->LHX * pt.smooth;                         /* 4.E17 */
   double svx = fz * (p->PVX1 + p->PVX2 * dfz) * p->LVX * tyre->lmux_prime * pt.smooth; /* 4.E18 */
-  double kappax = kappa + shx;                                             /* 4.E10 */
+  double kappax = kappa + shx;                                                         /* 4.E10 */
   double ex = (p->PEX1 + p->PEX2 * dfz + p->PEX3 * dfz * dfz)
               * (1 - p->PEX4 * mmm_mf61_sign0 (kappax)) * p->LEX; /* 4.E14 */
   if (limits && ex > 1)
@@ -503,8 +506,8 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
     mmm_mf61_lateral (tyre, &pt, &load, true, 0.0, shape0, &lat0);
 
   /* Aligning moment: trail and residual torque (4.E31-E47), combined (4.E71-E78) */
-  double inv_kya_prime = 1 / (lat.kya + mmm_mf61_eps (lat.kya)); /* 4.E39 */
-  double alphar = alpha + lat.shy + lat.svy * inv_kya_prime;      /* 4.E37, 4.E38 */
+  double inv_kya_prime = 1 / (lat.kya + mmm_mf61_eps (lat.kya));            /* 4.E39 */
+  double alphar = alpha + lat.shy + lat.svy * inv_kya_prime;                /* 4.E37, 4.E38 */
   double sht = p->QHZ1 + p->QHZ2 * dfz + (p->QHZ3 + p->QHZ4 * dfz) * gamma; /* 4.E35 */
   double alphat = alpha + sht;                                              /* 4.E34 */
   /* A60: MFeval uses the paper's (1 + QDZ3 gamma + QDZ4 gamma^2), not |gamma| */
@@ -550,9 +553,9 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
   if (vx < 0)
     fx0 = -fx0; /* MFeval: driving backwards */
   double fy0 = lat.dy * mmm_mf61_sin_c_atan (tyre, MMM_MF61_C_CY, tyre->cy, wy) + lat.svy;
-  double fy0_zero_camber =
-      gamma == 0 ? fy0
-                 : lat0.dy * mmm_mf61_sin_c_atan (tyre, MMM_MF61_C_CY, tyre->cy, wy0) + lat0.svy;
+  double fy0_zero_camber
+      = gamma == 0 ? fy0
+                   : lat0.dy * mmm_mf61_sin_c_atan (tyre, MMM_MF61_C_CY, tyre->cy, wy0) + lat0.svy;
 
   /* Third links: the trail's inner atan (4.E43) and the residual torque
    * (4.E75 with Cr = 1, no turn slip: cos(atan(x)) = 1/sqrt(1 + x^2)) */
@@ -601,8 +604,8 @@ mmm_mf61_eval_core (const MmmMf61Tyre *tyre, const MmmMf61Input *input,
    * the trail's inner atan). MFeval: times LFZO, as TNO's dteval does */
   double t = dt * mmm_mf61_cos_c_atan (tyre, MMM_MF61_C_QCZ1, ct, wt) * cos_alpha_prime * p->LFZO;
 
-  double fx = gxa * fx0;            /* 4.E50 */
-  double fy = gyk * fy0 + svyk;     /* 4.E58 */
+  double fx = gxa * fx0;        /* 4.E50 */
+  double fy = gyk * fy0 + svyk; /* 4.E58 */
   /* A56: MFeval uses Fz0, not Fz0' */
   double s = tyre->r0_m
              * (p->SSZ1 + p->SSZ2 * fy * tyre->inv_fnomin + (p->SSZ3 + p->SSZ4 * dfz) * gamma)

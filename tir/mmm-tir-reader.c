@@ -25,8 +25,7 @@
 #define MMM_TIR_MAX_TOKEN 256
 
 static const MmmTirKeyInfo mmm_tir_keys[MMM_TIR_KEY_COUNT] = {
-#define MMM_TIR_KEY(section, name, kind, default_value)                                      \
-  { #section, #name, kind, default_value },
+#define MMM_TIR_KEY(section, name, kind, default_value) { #section, #name, kind, default_value },
 #include "mmm-tir-keys.h"
 #undef MMM_TIR_KEY
 };
@@ -40,7 +39,7 @@ static const size_t mmm_tir_key_offsets[MMM_TIR_KEY_COUNT] = {
 const MmmTirKeyInfo *
 mmm_tir_key_info (MmmTirKeyIndex index)
 {
-  if ((int) index < 0 || index >= MMM_TIR_KEY_COUNT)
+  if ((int)index < 0 || index >= MMM_TIR_KEY_COUNT)
     return NULL;
   return &mmm_tir_keys[index];
 }
@@ -48,26 +47,27 @@ mmm_tir_key_info (MmmTirKeyIndex index)
 double
 mmm_tir_params_get (const MmmTirParams *params, MmmTirKeyIndex index)
 {
-  const double *value = (const double *) ((const char *) params + mmm_tir_key_offsets[index]);
+  const double *value = (const double *)((const char *)params + mmm_tir_key_offsets[index]);
   return *value;
 }
 
 void
 mmm_tir_params_set (MmmTirParams *params, MmmTirKeyIndex index, double value)
 {
-  double *slot = (double *) ((char *) params + mmm_tir_key_offsets[index]);
+  double *slot = (double *)((char *)params + mmm_tir_key_offsets[index]);
   *slot = value;
 }
 
 /* State of one parse: where we are and what has been seen. */
-typedef struct {
+typedef struct
+{
   const char *name; /* file name for messages */
   MmmTirParams *params;
   MmmError *error;
   char section[MMM_TIR_MAX_TOKEN];
   int line;
-  int in_block;          /* inside a `{ ... }` table */
-  int skipping_section;  /* inside [SHAPE] or another table section */
+  int in_block;         /* inside a `{ ... }` table */
+  int skipping_section; /* inside [SHAPE] or another table section */
   int key_line[MMM_TIR_KEY_COUNT];
   int blank_line[MMM_TIR_KEY_COUNT]; /* line of a `KEY =` with no value, 0 if none */
   int fittyp_line;
@@ -75,7 +75,8 @@ typedef struct {
 } MmmTirParser;
 
 /* A slice of the input line. */
-typedef struct {
+typedef struct
+{
   const char *start;
   size_t length;
 } MmmTirSpan;
@@ -83,12 +84,12 @@ typedef struct {
 static MmmTirSpan
 mmm_tir_span_trim (MmmTirSpan s)
 {
-  while (s.length > 0 && isspace ((unsigned char) s.start[0]))
+  while (s.length > 0 && isspace ((unsigned char)s.start[0]))
     {
       s.start++;
       s.length--;
     }
-  while (s.length > 0 && isspace ((unsigned char) s.start[s.length - 1]))
+  while (s.length > 0 && isspace ((unsigned char)s.start[s.length - 1]))
     s.length--;
   return s;
 }
@@ -104,8 +105,8 @@ mmm_tir_span_copy (MmmTirSpan s, char *buf, size_t size)
 static int
 mmm_tir_parser_column (const MmmTirParser *parser, const char *line_start, const char *at)
 {
-  (void) parser;
-  return (int) (at - line_start) + 1;
+  (void)parser;
+  return (int)(at - line_start) + 1;
 }
 
 static MmmStatus
@@ -146,7 +147,7 @@ mmm_tir_parse_number (const char *text, double *value)
     return 0;
   /* strtod takes "nan", "inf" and hex floats; a .tir file has none of them. */
   for (const char *c = buf; *c; c++)
-    if (!(isdigit ((unsigned char) *c) || *c == '.' || *c == 'e' || *c == 'E' || *c == '+'
+    if (!(isdigit ((unsigned char)*c) || *c == '.' || *c == 'e' || *c == 'E' || *c == '+'
           || *c == '-'))
       return 0;
   *value = v;
@@ -161,7 +162,8 @@ mmm_tir_parser_section (MmmTirParser *parser, const char *line_start, MmmTirSpan
     return mmm_tir_parser_fail (parser, MMM_ERROR_SYNTAX,
                                 mmm_tir_parser_column (parser, line_start, rest.start), NULL,
                                 "section header without closing ']'");
-  MmmTirSpan name = mmm_tir_span_trim ((MmmTirSpan){ rest.start + 1, (size_t) (close - rest.start - 1) });
+  MmmTirSpan name
+      = mmm_tir_span_trim ((MmmTirSpan){ rest.start + 1, (size_t)(close - rest.start - 1) });
   if (name.length == 0 || name.length >= MMM_TIR_MAX_TOKEN)
     return mmm_tir_parser_fail (parser, MMM_ERROR_SYNTAX,
                                 mmm_tir_parser_column (parser, line_start, rest.start), NULL,
@@ -175,14 +177,13 @@ mmm_tir_parser_section (MmmTirParser *parser, const char *line_start, MmmTirSpan
 static int
 mmm_tir_unit_is_si (const char *quantity, const char *unit)
 {
-  static const struct {
+  static const struct
+  {
     const char *quantity;
     const char *units[4];
   } si[] = {
-    { "LENGTH", { "meter", "metre", "m", NULL } },
-    { "FORCE", { "newton", "n", NULL, NULL } },
-    { "ANGLE", { "radians", "radian", "rad", NULL } },
-    { "MASS", { "kg", "kilogram", NULL, NULL } },
+    { "LENGTH", { "meter", "metre", "m", NULL } },     { "FORCE", { "newton", "n", NULL, NULL } },
+    { "ANGLE", { "radians", "radian", "rad", NULL } }, { "MASS", { "kg", "kilogram", NULL, NULL } },
     { "TIME", { "second", "sec", "s", NULL } },
   };
   for (size_t i = 0; i < sizeof si / sizeof si[0]; i++)
@@ -207,8 +208,10 @@ mmm_tir_parser_units (MmmTirParser *parser, const char *key, const char *value, 
   else if (mmm_tir_unit_is_si (key, value))
     return MMM_OK;
   char detail[2 * MMM_TIR_MAX_TOKEN];
-  snprintf (detail, sizeof detail, "unit '%s' is not supported: mmm reads .tir files in SI units "
-            "(meter, newton, radians, kg, second, pascal); convert the file with your tyre tool", value);
+  snprintf (detail, sizeof detail,
+            "unit '%s' is not supported: mmm reads .tir files in SI units "
+            "(meter, newton, radians, kg, second, pascal); convert the file with your tyre tool",
+            value);
   return mmm_tir_parser_fail (parser, MMM_ERROR_UNSUPPORTED, column, key, detail);
 }
 
@@ -222,7 +225,7 @@ mmm_tir_parser_fittyp (MmmTirParser *parser, const char *key, const char *value,
   if (parser->fittyp_line)
     return mmm_error_set (parser->error, MMM_ERROR_DUPLICATE, parser->name, parser->line, column,
                           key, "given twice (first on line %d)", parser->fittyp_line);
-  int fittyp = (int) v;
+  int fittyp = (int)v;
   if (fittyp != 61 && fittyp != 62)
     {
       const char *hint = fittyp == 5 || fittyp == 6 || fittyp == 21 || fittyp == 52
@@ -286,7 +289,7 @@ mmm_tir_parser_value (MmmTirParser *parser, const char *line_start, MmmTirSpan r
         return mmm_tir_parser_fail (parser, MMM_ERROR_SYNTAX,
                                     mmm_tir_parser_column (parser, line_start, rest.start), key,
                                     "string without closing quote");
-      MmmTirSpan inner = { rest.start + 1, (size_t) (end - rest.start - 1) };
+      MmmTirSpan inner = { rest.start + 1, (size_t)(end - rest.start - 1) };
       mmm_tir_span_copy (mmm_tir_span_trim (inner), value, MMM_TIR_MAX_TOKEN);
       *quoted = 1;
       return MMM_OK;
@@ -327,9 +330,8 @@ mmm_tir_parser_missing_required (MmmTirParser *parser)
       if (parser->key_line[i] || mmm_tir_keys[i].kind != MMM_TIR_REQUIRED)
         continue;
       if (parser->blank_line[i])
-        return mmm_error_set (parser->error, MMM_ERROR_MISSING, parser->name,
-                              parser->blank_line[i], 0, mmm_tir_keys[i].name,
-                              "required key has no value");
+        return mmm_error_set (parser->error, MMM_ERROR_MISSING, parser->name, parser->blank_line[i],
+                              0, mmm_tir_keys[i].name, "required key has no value");
       if (first < 0)
         first = i;
       size_t used = strlen (names);
@@ -357,16 +359,16 @@ mmm_tir_parser_assignment (MmmTirParser *parser, const char *line_start, MmmTirS
     return mmm_tir_parser_fail (parser, MMM_ERROR_SYNTAX,
                                 mmm_tir_parser_column (parser, line_start, text.start), NULL,
                                 "expected 'KEY = VALUE', a [SECTION] or a comment");
-  MmmTirSpan key_span = mmm_tir_span_trim ((MmmTirSpan){ text.start, (size_t) (eq - text.start) });
+  MmmTirSpan key_span = mmm_tir_span_trim ((MmmTirSpan){ text.start, (size_t)(eq - text.start) });
   int key_column = mmm_tir_parser_column (parser, line_start, key_span.start);
   if (key_span.length == 0 || key_span.length >= MMM_TIR_MAX_TOKEN)
     return mmm_tir_parser_fail (parser, MMM_ERROR_SYNTAX, key_column, NULL,
                                 "missing or over-long key before '='");
   for (size_t i = 0; i < key_span.length; i++)
     {
-      unsigned char c = (unsigned char) key_span.start[i];
+      unsigned char c = (unsigned char)key_span.start[i];
       if (!(isalnum (c) || c == '_'))
-        return mmm_tir_parser_fail (parser, MMM_ERROR_SYNTAX, key_column + (int) i, NULL,
+        return mmm_tir_parser_fail (parser, MMM_ERROR_SYNTAX, key_column + (int)i, NULL,
                                     "invalid character in key");
     }
   char key[MMM_TIR_MAX_TOKEN];
@@ -374,7 +376,7 @@ mmm_tir_parser_assignment (MmmTirParser *parser, const char *line_start, MmmTirS
 
   char value[MMM_TIR_MAX_TOKEN];
   int quoted;
-  MmmTirSpan rest = { eq + 1, (size_t) (text.start + text.length - eq - 1) };
+  MmmTirSpan rest = { eq + 1, (size_t)(text.start + text.length - eq - 1) };
   MmmStatus status = mmm_tir_parser_value (parser, line_start, rest, key, value, &quoted);
   if (status != MMM_OK)
     return status;
@@ -410,8 +412,8 @@ mmm_tir_parser_assignment (MmmTirParser *parser, const char *line_start, MmmTirS
     }
   double v;
   if (quoted || !mmm_tir_parse_number (value, &v))
-    return mmm_error_set (parser->error, MMM_ERROR_TYPE, parser->name, parser->line,
-                          value_column, mmm_tir_keys[index].name, "'%s' is not a number", value);
+    return mmm_error_set (parser->error, MMM_ERROR_TYPE, parser->name, parser->line, value_column,
+                          mmm_tir_keys[index].name, "'%s' is not a number", value);
   mmm_tir_params_set (parser->params, index, v);
   parser->key_line[index] = parser->line;
   return MMM_OK;
@@ -422,7 +424,8 @@ mmm_tir_parser_line (MmmTirParser *parser, const char *line_start, size_t length
 {
   if (memchr (line_start, '\0', length) != NULL)
     return mmm_tir_parser_fail (parser, MMM_ERROR_SYNTAX,
-                                (int) ((const char *) memchr (line_start, '\0', length) - line_start) + 1,
+                                (int)((const char *)memchr (line_start, '\0', length) - line_start)
+                                    + 1,
                                 NULL, "unexpected NUL byte: not a text file");
   MmmTirSpan text = mmm_tir_span_trim ((MmmTirSpan){ line_start, length });
   if (text.length == 0)
@@ -454,8 +457,9 @@ mmm_tir_parser_finish (MmmTirParser *parser)
 {
   MmmTirParams *p = parser->params;
   if (!parser->fittyp_line)
-    return mmm_error_set (parser->error, MMM_ERROR_MISSING, parser->name, 0, 0, "FITTYP",
-                          "missing: mmm needs a Magic Formula 6.1 file with FITTYP = 61 in [MODEL]");
+    return mmm_error_set (
+        parser->error, MMM_ERROR_MISSING, parser->name, 0, 0, "FITTYP",
+        "missing: mmm needs a Magic Formula 6.1 file with FITTYP = 61 in [MODEL]");
   MmmStatus missing = mmm_tir_parser_missing_required (parser);
   if (missing != MMM_OK)
     return missing;
@@ -474,20 +478,29 @@ mmm_tir_parser_finish (MmmTirParser *parser)
   /* A zero or negative peak, stiffness or shape scaling factor leaves a tyre
    * with no grip or no cornering stiffness: a typo, not a setting. */
   static const MmmTirKeyIndex positive[] = {
-    MMM_TIR_KEY_UNLOADED_RADIUS, MMM_TIR_KEY_FNOMIN, MMM_TIR_KEY_NOMPRES, MMM_TIR_KEY_LFZO,
-    MMM_TIR_KEY_LMUX,  MMM_TIR_KEY_LMUY,  MMM_TIR_KEY_LKX,  MMM_TIR_KEY_LKY,
-    MMM_TIR_KEY_LCX,   MMM_TIR_KEY_LCY,
+    MMM_TIR_KEY_UNLOADED_RADIUS,
+    MMM_TIR_KEY_FNOMIN,
+    MMM_TIR_KEY_NOMPRES,
+    MMM_TIR_KEY_LFZO,
+    MMM_TIR_KEY_LMUX,
+    MMM_TIR_KEY_LMUY,
+    MMM_TIR_KEY_LKX,
+    MMM_TIR_KEY_LKY,
+    MMM_TIR_KEY_LCX,
+    MMM_TIR_KEY_LCY,
   };
   for (size_t i = 0; i < sizeof positive / sizeof positive[0]; i++)
     if (!(mmm_tir_params_get (p, positive[i]) > 0))
       return mmm_error_set (parser->error, MMM_ERROR_RANGE, parser->name,
                             parser->key_line[positive[i]], 0, mmm_tir_keys[positive[i]].name,
-                            "must be greater than zero (is %g)", mmm_tir_params_get (p, positive[i]));
-  static const struct {
+                            "must be greater than zero (is %g)",
+                            mmm_tir_params_get (p, positive[i]));
+  static const struct
+  {
     MmmTirKeyIndex min, max;
   } ranges[] = {
-    { MMM_TIR_KEY_FZMIN, MMM_TIR_KEY_FZMAX },   { MMM_TIR_KEY_KPUMIN, MMM_TIR_KEY_KPUMAX },
-    { MMM_TIR_KEY_ALPMIN, MMM_TIR_KEY_ALPMAX }, { MMM_TIR_KEY_CAMMIN, MMM_TIR_KEY_CAMMAX },
+    { MMM_TIR_KEY_FZMIN, MMM_TIR_KEY_FZMAX },     { MMM_TIR_KEY_KPUMIN, MMM_TIR_KEY_KPUMAX },
+    { MMM_TIR_KEY_ALPMIN, MMM_TIR_KEY_ALPMAX },   { MMM_TIR_KEY_CAMMIN, MMM_TIR_KEY_CAMMAX },
     { MMM_TIR_KEY_PRESMIN, MMM_TIR_KEY_PRESMAX },
   };
   for (size_t i = 0; i < sizeof ranges / sizeof ranges[0]; i++)
@@ -510,8 +523,8 @@ MmmStatus
 mmm_tir_parse (const char *text, unsigned long length, const char *name, MmmTirParams *params,
                MmmError *error)
 {
-  locale_t c_locale = newlocale (LC_NUMERIC_MASK, "C", (locale_t) 0);
-  if (c_locale == (locale_t) 0)
+  locale_t c_locale = newlocale (LC_NUMERIC_MASK, "C", (locale_t)0);
+  if (c_locale == (locale_t)0)
     return mmm_error_set (error, MMM_ERROR_NOMEM, name, 0, 0, NULL, "cannot create the C locale");
   locale_t previous = uselocale (c_locale);
   MmmStatus status = mmm_tir_parse_in_c_locale (text, length, name, params, error);
@@ -565,8 +578,8 @@ mmm_tir_load_file (const char *path, MmmTirParams *params, MmmError *error)
   memset (params, 0, sizeof *params);
   char *text;
   unsigned long length;
-  MmmStatus status = mmm_file_read_all (path, MMM_TIR_MAX_FILE_BYTES, "a .tir file", &text,
-                                        &length, error);
+  MmmStatus status
+      = mmm_file_read_all (path, MMM_TIR_MAX_FILE_BYTES, "a .tir file", &text, &length, error);
   if (status == MMM_OK)
     status = mmm_tir_parse (text, length, path, params, error);
   free (text);

@@ -8,7 +8,8 @@
 
 #include "mmm-error.h"
 
-typedef enum {
+typedef enum
+{
   MMM_TIR_REQUIRED,
   MMM_TIR_SCALE,
   MMM_TIR_COEF,
@@ -16,19 +17,22 @@ typedef enum {
 } MmmTirKeyKind;
 
 /* Index of every known key, MMM_TIR_KEY_<NAME>. */
-typedef enum {
+typedef enum
+{
 #define MMM_TIR_KEY(section, name, kind, default_value) MMM_TIR_KEY_##name,
 #include "mmm-tir-keys.h"
 #undef MMM_TIR_KEY
   MMM_TIR_KEY_COUNT
 } MmmTirKeyIndex;
 
-typedef enum {
+typedef enum
+{
   MMM_TYRE_SIDE_LEFT = 0, /* TYRESIDE = 'LEFT', also the default when absent */
   MMM_TYRE_SIDE_RIGHT,
 } MmmTyreSide;
 
-typedef struct {
+typedef struct
+{
   int fittyp;            /* 61 (MF6.1) or 62 (read as 6.1) */
   MmmTyreSide tyre_side; /* side the coefficients were fitted for */
   char path[1024];       /* file it was read from, "" when parsed from memory */
@@ -41,12 +45,13 @@ typedef struct {
   /* Which keys were absent and took their default (MMM_TIR_SCALE, _COEF, _INFO). */
   bool defaulted[MMM_TIR_KEY_COUNT];
   int n_defaulted;
-  int n_unknown_keys;    /* keys in the file that mmm does not use (kept out, not an error) */
+  int n_unknown_keys; /* keys in the file that mmm does not use (kept out, not an error) */
   /* The first of them by name, comma-separated, for `tyre info` ("" if none). */
   char unknown_keys[256];
 } MmmTirParams;
 
-typedef struct {
+typedef struct
+{
   const char *section; /* "LATERAL_COEFFICIENTS" */
   const char *name;    /* "PDY1" */
   MmmTirKeyKind kind;

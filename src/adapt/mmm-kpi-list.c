@@ -173,7 +173,8 @@ mmm_kpi_list (const MmmKpis *kpis, MmmKpiItem *items, int max)
       if (zone == 3)
         mmm_kpi_list_car_state (&kpis->limit_state, "limit_car_state", 3, items, max, &n);
       else if (zone == 5)
-        mmm_kpi_list_car_state (&kpis->steady_state, "max_steady_state_car_state", 5, items, max, &n);
+        mmm_kpi_list_car_state (&kpis->steady_state, "max_steady_state_car_state", 5, items, max,
+                                &n);
       for (size_t i = 0; i < n_scalars; i++)
         {
           const MmmKpiScalar *s = &mmm_kpi_scalars[i];
@@ -233,26 +234,25 @@ mmm_kpi_list_sidecar (const MmmSidecarKpis *kpis, MmmKpiItem *items, int max)
     }
   const MmmSidecarTrim *t = &kpis->trim;
   const char *no_trim = t->reason != NULL ? t->reason : "not computed";
-  MmmKpiValue trim_delta = t->available ? mmm_kpi_value (t->delta_deg)
-                                        : mmm_kpi_unavailable (no_trim);
-  MmmKpiValue trim_beta = t->available ? mmm_kpi_value (t->beta_deg)
-                                       : mmm_kpi_unavailable (no_trim);
+  MmmKpiValue trim_delta
+      = t->available ? mmm_kpi_value (t->delta_deg) : mmm_kpi_unavailable (no_trim);
+  MmmKpiValue trim_beta
+      = t->available ? mmm_kpi_value (t->beta_deg) : mmm_kpi_unavailable (no_trim);
   MmmKpiValue pull = t->pull_available ? mmm_kpi_value (t->pull_n_nm)
                                        : mmm_kpi_unavailable ("the pull could not be solved");
-  mmm_kpi_list_add (items, max, &n, "left_right_grip_ratio.limit", 0,
-                    "grip ratio L/R, limit", "-", kpis->grip_ratio_limit, false);
+  mmm_kpi_list_add (items, max, &n, "left_right_grip_ratio.limit", 0, "grip ratio L/R, limit", "-",
+                    kpis->grip_ratio_limit, false);
   mmm_kpi_list_add (items, max, &n, "left_right_grip_ratio.max_steady_state", 0,
-                    "grip ratio L/R, steady state", "-", kpis->grip_ratio_steady,
-                    false);
-  mmm_kpi_list_add (items, max, &n, "straight_line_trim.delta_deg", 0,
-                    "trim: handlebar delta", "deg", trim_delta, false);
-  mmm_kpi_list_add (items, max, &n, "straight_line_trim.beta_deg", 0,
-                    "trim: body slip beta", "deg", trim_beta, false);
-  mmm_kpi_list_add (items, max, &n, "straight_line_trim.pull_n_nm", 0,
-                    "pull N at delta = beta = 0", "N·m", pull, false);
+                    "grip ratio L/R, steady state", "-", kpis->grip_ratio_steady, false);
+  mmm_kpi_list_add (items, max, &n, "straight_line_trim.delta_deg", 0, "trim: handlebar delta",
+                    "deg", trim_delta, false);
+  mmm_kpi_list_add (items, max, &n, "straight_line_trim.beta_deg", 0, "trim: body slip beta", "deg",
+                    trim_beta, false);
+  mmm_kpi_list_add (items, max, &n, "straight_line_trim.pull_n_nm", 0, "pull N at delta = beta = 0",
+                    "N·m", pull, false);
   mmm_kpi_list_add (items, max, &n, "tip_limit.left_turn.ay_g", 0, "tip limit, left turns", "g",
                     kpis->tip_limit_left_g, false);
-  mmm_kpi_list_add (items, max, &n, "tip_limit.right_turn.ay_g", 0, "tip limit, right turns",
-                    "g", kpis->tip_limit_right_g, false);
+  mmm_kpi_list_add (items, max, &n, "tip_limit.right_turn.ay_g", 0, "tip limit, right turns", "g",
+                    kpis->tip_limit_right_g, false);
   return n;
 }

@@ -27,11 +27,11 @@
 typedef struct
 {
   char key[MMM_KPI_LIST_KEY_MAX]; /* "limit.grip_g" */
-  int zone;          /* 1..7 */
-  char label[64];    /* "grip", "fl Fy" */
-  const char *unit;  /* static: "g", "N·m", "-" */
-  MmmKpiValue value; /* reason static, as in MmmKpis */
-  bool at_grid_edge; /* the KPI's point lies on the grid's boundary */
+  int zone;                       /* 1..7 */
+  char label[64];                 /* "grip", "fl Fy" */
+  const char *unit;               /* static: "g", "N·m", "-" */
+  MmmKpiValue value;              /* reason static, as in MmmKpis */
+  bool at_grid_edge;              /* the KPI's point lies on the grid's boundary */
 } MmmKpiItem;
 
 /* Fills items (room for max, MMM_KPI_LIST_MAX is always enough) with every scalar of kpis.

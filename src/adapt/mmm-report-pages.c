@@ -27,8 +27,8 @@ typedef enum
  * width > 0 it wraps at words inside width; with width <= 0 it stays on one line (numbers,
  * units, table heads) and a right-aligned one ends at x. Returns its height. */
 static double
-mmm_report_text (cairo_t *cr, double x, double y, double width, const char *font,
-                     const char *text, MmmCliAlign align, bool grey)
+mmm_report_text (cairo_t *cr, double x, double y, double width, const char *font, const char *text,
+                 MmmCliAlign align, bool grey)
 {
   PangoLayout *layout = pango_cairo_create_layout (cr);
   PangoFontDescription *desc = pango_font_description_from_string (font);
@@ -90,8 +90,7 @@ mmm_report_heading (cairo_t *cr, double w, const char *title, const char *subtit
   double y = MMM_REPORT_MARGIN_PT - 8;
   y += mmm_report_text (cr, x, y, width, "Sans Bold 16", title, MMM_CLI_ALIGN_LEFT, false);
   if (subtitle != NULL)
-    y += mmm_report_text (cr, x, y + 2, width, "Sans 9", subtitle, MMM_CLI_ALIGN_LEFT, true)
-         + 2;
+    y += mmm_report_text (cr, x, y + 2, width, "Sans 9", subtitle, MMM_CLI_ALIGN_LEFT, true) + 2;
   mmm_report_rule (cr, x, x + width, y + 6, 1.0);
   return y + 16;
 }
@@ -108,7 +107,7 @@ mmm_report_section (cairo_t *cr, MmmCliColumn *c, const char *title)
 {
   c->y += 6;
   c->y += mmm_report_text (cr, c->x, c->y, c->width, "Sans Bold 10", title, MMM_CLI_ALIGN_LEFT,
-                               false);
+                           false);
   mmm_report_rule (cr, c->x, c->x + c->width, c->y + 1, 0.5);
   c->y += 4;
 }
@@ -116,26 +115,24 @@ mmm_report_section (cairo_t *cr, MmmCliColumn *c, const char *title)
 /* label ........ value unit */
 static void
 mmm_report_param (cairo_t *cr, MmmCliColumn *c, const char *label, const char *value,
-                      const char *unit)
+                  const char *unit)
 {
   const char *font = "Sans 8.5";
   /* Units and values stay on one line; a long value (a file name) gets the room it needs. */
   double unit_w = 64, value_right = c->x + c->width - unit_w;
   double label_w = c->width * 0.55;
   double h = mmm_report_text (cr, c->x, c->y, label_w, font, label, MMM_CLI_ALIGN_LEFT, false);
-  double hv
-      = mmm_report_text (cr, value_right, c->y, 0, font, value, MMM_CLI_ALIGN_RIGHT, false);
+  double hv = mmm_report_text (cr, value_right, c->y, 0, font, value, MMM_CLI_ALIGN_RIGHT, false);
   mmm_report_text (cr, value_right + 5, c->y, 0, font, unit, MMM_CLI_ALIGN_LEFT, true);
   c->y += fmax (h, hv) + 1.5;
 }
 
-static void mmm_report_paramf (cairo_t *cr, MmmCliColumn *c, const char *label,
-                                   const char *unit, const char *format, ...)
-    __attribute__ ((format (printf, 5, 6)));
+static void mmm_report_paramf (cairo_t *cr, MmmCliColumn *c, const char *label, const char *unit,
+                               const char *format, ...) __attribute__ ((format (printf, 5, 6)));
 
 static void
 mmm_report_paramf (cairo_t *cr, MmmCliColumn *c, const char *label, const char *unit,
-                       const char *format, ...)
+                   const char *format, ...)
 {
   char value[512];
   va_list ap;
@@ -153,7 +150,7 @@ mmm_report_tyre (cairo_t *cr, MmmCliColumn *c, const char *axle, const MmmTyreSp
     {
       snprintf (label, sizeof label, "%s: linear, cornering stiffness", axle);
       mmm_report_paramf (cr, c, label, "N/deg", "%.1f",
-                             t->cornering_stiffness_n_per_rad * M_PI / 180);
+                         t->cornering_stiffness_n_per_rad * M_PI / 180);
       return;
     }
   snprintf (label, sizeof label, "%s: MF6.1 file", axle);
@@ -174,48 +171,46 @@ mmm_report_vehicle (cairo_t *cr, MmmCliColumn *c, const MmmSetup *s)
   const double rad = 180 / M_PI;
   mmm_report_section (cr, c, "Mass and geometry");
   mmm_report_paramf (cr, c, "mass m (with driver)", "kg", "%.1f", car->mass_kg);
-  mmm_report_paramf (cr, c, "front weight fraction", "%", "%.1f",
-                         100 * car->front_weight_fraction);
+  mmm_report_paramf (cr, c, "front weight fraction", "%", "%.1f", 100 * car->front_weight_fraction);
   mmm_report_paramf (cr, c, "CG height h", "mm", "%.0f", 1000 * car->cg_height_m);
   if (car->yaw_inertia_kgm2 > 0)
     mmm_report_paramf (cr, c, "yaw inertia I_zz", "kg·m²", "%.1f", car->yaw_inertia_kgm2);
   else
     mmm_report_param (cr, c, "yaw inertia I_zz", "not given", "");
   mmm_report_paramf (cr, c, "wheelbase l", "mm", "%.0f", 1000 * car->wheelbase_m);
-  mmm_report_paramf (cr, c, "track front / rear", "mm", "%.0f / %.0f",
-                         1000 * car->track_front_m, 1000 * car->track_rear_m);
+  mmm_report_paramf (cr, c, "track front / rear", "mm", "%.0f / %.0f", 1000 * car->track_front_m,
+                     1000 * car->track_rear_m);
 
   mmm_report_section (cr, c, "Suspension and steering");
   mmm_report_paramf (cr, c, "roll stiffness front / rear", "N·m/deg", "%.0f / %.0f",
-                         car->roll_stiffness_front_nm_per_rad / rad,
-                         car->roll_stiffness_rear_nm_per_rad / rad);
+                     car->roll_stiffness_front_nm_per_rad / rad,
+                     car->roll_stiffness_rear_nm_per_rad / rad);
   mmm_report_paramf (cr, c, "roll centre height front / rear", "mm", "%.0f / %.0f",
-                         1000 * car->roll_centre_height_front_m,
-                         1000 * car->roll_centre_height_rear_m);
+                     1000 * car->roll_centre_height_front_m, 1000 * car->roll_centre_height_rear_m);
   mmm_report_paramf (cr, c, "unsprung mass front / rear", "kg", "%.1f / %.1f",
-                         car->unsprung_mass_front_kg, car->unsprung_mass_rear_kg);
+                     car->unsprung_mass_front_kg, car->unsprung_mass_rear_kg);
   if (car->steering_mode == MMM_STEERING_QUADRATIC)
     mmm_report_paramf (cr, c, "steering map left: c1, c2", "-, 1/deg", "%.4g, %.3g",
-                           car->steer_left_c1, car->steer_left_c2);
+                       car->steer_left_c1, car->steer_left_c2);
   else
     mmm_report_paramf (cr, c, "steering ratio, Ackermann factor", "-", "%.4g, %.3g",
-                           car->steering_ratio, car->ackermann_factor);
+                       car->steering_ratio, car->ackermann_factor);
   mmm_report_paramf (cr, c, "static toe front / rear (+ in)", "deg", "%.2f / %.2f",
-                         car->static_toe_front_rad * rad, car->static_toe_rear_rad * rad);
+                     car->static_toe_front_rad * rad, car->static_toe_rear_rad * rad);
   mmm_report_paramf (cr, c, "static camber front / rear", "deg", "%.2f / %.2f",
-                         car->static_camber_front_rad * rad, car->static_camber_rear_rad * rad);
+                     car->static_camber_front_rad * rad, car->static_camber_rear_rad * rad);
   mmm_report_paramf (cr, c, "roll camber c1 front / rear", "deg/deg", "%.3g / %.3g",
-                         car->roll_camber_front_c1, car->roll_camber_rear_c1);
+                     car->roll_camber_front_c1, car->roll_camber_rear_c1);
   mmm_report_paramf (cr, c, "kingpin inclination, caster (front)", "deg", "%.3g, %.3g",
-                         car->kpi_front_c0_deg, car->caster_front_c0_deg);
+                     car->kpi_front_c0_deg, car->caster_front_c0_deg);
 
   mmm_report_section (cr, c, "Aero and drive");
   mmm_report_paramf (cr, c, "downforce ClA, front share", "m², %", "%.2f, %.0f",
-                         car->downforce_cla_m2, 100 * car->aero_balance_front);
-  mmm_report_paramf (cr, c, "drag CdA, air density", "m², kg/m³", "%.2f, %.3f",
-                         car->drag_cda_m2, car->air_density_kg_per_m3);
+                     car->downforce_cla_m2, 100 * car->aero_balance_front);
+  mmm_report_paramf (cr, c, "drag CdA, air density", "m², kg/m³", "%.2f, %.3f", car->drag_cda_m2,
+                     car->air_density_kg_per_m3);
   mmm_report_param (cr, c, "drive", car->rear_axle_driven ? "rear axle driven" : "free rolling",
-                        "");
+                    "");
 }
 
 static void
@@ -229,18 +224,18 @@ mmm_report_simulation (cairo_t *cr, MmmCliColumn *c, const MmmRunResult *r)
   mmm_report_section (cr, c, "Simulation");
   mmm_report_paramf (cr, c, "speed V", "km/h", "%.1f", sim->speed_mps * 3.6);
   mmm_report_paramf (cr, c, "steer input δ: min, step, max", "deg", "%g, %g, %g",
-                         sim->delta_min_deg, sim->delta_step_deg, sim->delta_max_deg);
-  mmm_report_paramf (cr, c, "body slip β: min, step, max", "deg", "%g, %g, %g",
-                         sim->beta_min_deg, sim->beta_step_deg, sim->beta_max_deg);
-  mmm_report_paramf (cr, c, "tolerance, max iterations", "m/s², -", "%g, %d",
-                         sim->tolerance_mps2, sim->max_iterations);
+                     sim->delta_min_deg, sim->delta_step_deg, sim->delta_max_deg);
+  mmm_report_paramf (cr, c, "body slip β: min, step, max", "deg", "%g, %g, %g", sim->beta_min_deg,
+                     sim->beta_step_deg, sim->beta_max_deg);
+  mmm_report_paramf (cr, c, "tolerance, max iterations", "m/s², -", "%g, %d", sim->tolerance_mps2,
+                     sim->max_iterations);
   mmm_report_paramf (cr, c, "relaxation, tyre limits", "-", "%g, %s", sim->relaxation,
-                         sim->use_tyre_limits ? "clamped" : "off");
+                     sim->use_tyre_limits ? "clamped" : "off");
 
   mmm_report_section (cr, c, "Run");
   const MmmGrid *g = r->grid;
   mmm_report_paramf (cr, c, "grid points (valid)", "", "%d × %d (%ld)", g->n_delta, g->n_beta,
-                         mmm_run_result_valid_points (r));
+                     mmm_run_result_valid_points (r));
   mmm_report_paramf (cr, c, "solver iterations", "", "%ld", g->total_iterations);
   if (r->line != NULL)
     mmm_report_paramf (cr, c, "steady-state line points", "", "%d", r->line->n_points);
@@ -340,7 +335,7 @@ mmm_report_wheel_table (cairo_t *cr, MmmCliColumn *c, const MmmKpiItem *items, i
   if (n > 0 && !items[first].value.available)
     {
       c->y += mmm_report_text (cr, c->x, c->y, c->width, MMM_CLI_KPI_FONT,
-                                   items[first].value.reason, MMM_CLI_ALIGN_LEFT, true)
+                               items[first].value.reason, MMM_CLI_ALIGN_LEFT, true)
               + 2;
       return;
     }
@@ -348,8 +343,8 @@ mmm_report_wheel_table (cairo_t *cr, MmmCliColumn *c, const MmmKpiItem *items, i
   /* A narrow wheel column, the four values right-aligned in equal columns. */
   double wheel_w = 34, cw = (c->width - wheel_w) / 4;
   for (int i = 0; i < 5; i++)
-    mmm_report_text (cr, i == 0 ? c->x : c->x + wheel_w + i * cw, c->y, 0, "Sans Bold 7",
-                         heads[i], i == 0 ? MMM_CLI_ALIGN_LEFT : MMM_CLI_ALIGN_RIGHT, true);
+    mmm_report_text (cr, i == 0 ? c->x : c->x + wheel_w + i * cw, c->y, 0, "Sans Bold 7", heads[i],
+                     i == 0 ? MMM_CLI_ALIGN_LEFT : MMM_CLI_ALIGN_RIGHT, true);
   c->y += MMM_CLI_KPI_ROW_PT + 1;
   for (int i = first; i + 3 < first + n; i += 4)
     {
@@ -361,7 +356,7 @@ mmm_report_wheel_table (cairo_t *cr, MmmCliColumn *c, const MmmKpiItem *items, i
           char value[32];
           snprintf (value, sizeof value, f % 2 ? "%.3f" : "%.1f", items[i + f].value.value);
           mmm_report_text (cr, c->x + wheel_w + (f + 1) * cw, c->y, 0, MMM_CLI_KPI_FONT, value,
-                               MMM_CLI_ALIGN_RIGHT, false);
+                           MMM_CLI_ALIGN_RIGHT, false);
         }
       c->y += MMM_CLI_KPI_ROW_PT;
     }
@@ -376,40 +371,38 @@ mmm_report_kpi_row (cairo_t *cr, MmmCliColumn *c, const MmmKpiItem *it)
   double label_w = c->width - unit_w - mark_w - value_w;
   double value_right = c->x + label_w + value_w;
   double h = mmm_report_text (cr, c->x, c->y, label_w - 4, MMM_CLI_KPI_FONT, it->label,
-                                  MMM_CLI_ALIGN_LEFT, false);
+                              MMM_CLI_ALIGN_LEFT, false);
   if (it->value.available)
     {
       char value[64];
       mmm_report_format_value (it, value, sizeof value);
       mmm_report_text (cr, value_right, c->y, 0, MMM_CLI_KPI_FONT, value, MMM_CLI_ALIGN_RIGHT,
-                           false);
+                       false);
       if (it->at_grid_edge)
-        mmm_report_text (cr, value_right + 1.5, c->y, 0, MMM_CLI_KPI_FONT, "†",
-                             MMM_CLI_ALIGN_LEFT, true);
+        mmm_report_text (cr, value_right + 1.5, c->y, 0, MMM_CLI_KPI_FONT, "†", MMM_CLI_ALIGN_LEFT,
+                         true);
       mmm_report_text (cr, value_right + mark_w, c->y, 0, MMM_CLI_KPI_FONT, it->unit,
-                           MMM_CLI_ALIGN_LEFT, true);
+                       MMM_CLI_ALIGN_LEFT, true);
       c->y += fmax (h, MMM_CLI_KPI_ROW_PT - 1) + 1;
       return;
     }
-  mmm_report_text (cr, value_right, c->y, 0, MMM_CLI_KPI_FONT, "n/a", MMM_CLI_ALIGN_RIGHT,
-                       true);
+  mmm_report_text (cr, value_right, c->y, 0, MMM_CLI_KPI_FONT, "n/a", MMM_CLI_ALIGN_RIGHT, true);
   c->y += fmax (h, MMM_CLI_KPI_ROW_PT - 1) + 1;
   /* Why, in small grey text under the row: an engineer should not have to guess. */
   char reason[300];
   snprintf (reason, sizeof reason, "(%s)", it->value.reason ? it->value.reason : "not computed");
   c->y += mmm_report_text (cr, c->x + 8, c->y, c->width - 8, "Sans Italic 6.5", reason,
-                               MMM_CLI_ALIGN_LEFT, true);
+                           MMM_CLI_ALIGN_LEFT, true);
 }
 
 /* A sidecar's row: label | left value † | right value † | unit (reasons under the row). */
 static void
-mmm_report_kpi_row_sides (cairo_t *cr, MmmCliColumn *c, const MmmKpiItem *l,
-                              const MmmKpiItem *r)
+mmm_report_kpi_row_sides (cairo_t *cr, MmmCliColumn *c, const MmmKpiItem *l, const MmmKpiItem *r)
 {
   double unit_w = 32, mark_w = 6, value_w = 44;
   double label_w = c->width - unit_w - 2 * (mark_w + value_w);
-  double h = mmm_report_text (cr, c->x, c->y, label_w - 2, "Sans 7", l->label,
-                                  MMM_CLI_ALIGN_LEFT, false);
+  double h = mmm_report_text (cr, c->x, c->y, label_w - 2, "Sans 7", l->label, MMM_CLI_ALIGN_LEFT,
+                              false);
   const MmmKpiItem *side[2] = { l, r };
   const char *reason = NULL;
   for (int s = 0; s < 2; s++)
@@ -418,29 +411,26 @@ mmm_report_kpi_row_sides (cairo_t *cr, MmmCliColumn *c, const MmmKpiItem *l,
       const MmmKpiItem *it = side[s];
       if (it == NULL || !it->value.available)
         {
-          mmm_report_text (cr, right, c->y, 0, MMM_CLI_KPI_FONT, "n/a", MMM_CLI_ALIGN_RIGHT,
-                               true);
+          mmm_report_text (cr, right, c->y, 0, MMM_CLI_KPI_FONT, "n/a", MMM_CLI_ALIGN_RIGHT, true);
           if (it != NULL && reason == NULL)
             reason = it->value.reason;
           continue;
         }
       char value[64];
       mmm_report_format_value (it, value, sizeof value);
-      mmm_report_text (cr, right, c->y, 0, MMM_CLI_KPI_FONT, value, MMM_CLI_ALIGN_RIGHT,
-                           false);
+      mmm_report_text (cr, right, c->y, 0, MMM_CLI_KPI_FONT, value, MMM_CLI_ALIGN_RIGHT, false);
       if (it->at_grid_edge)
-        mmm_report_text (cr, right + 1.5, c->y, 0, MMM_CLI_KPI_FONT, "†", MMM_CLI_ALIGN_LEFT,
-                             true);
+        mmm_report_text (cr, right + 1.5, c->y, 0, MMM_CLI_KPI_FONT, "†", MMM_CLI_ALIGN_LEFT, true);
     }
-  mmm_report_text (cr, c->x + label_w + 2 * (value_w + mark_w), c->y, 0, MMM_CLI_KPI_FONT,
-                       l->unit, MMM_CLI_ALIGN_LEFT, true);
+  mmm_report_text (cr, c->x + label_w + 2 * (value_w + mark_w), c->y, 0, MMM_CLI_KPI_FONT, l->unit,
+                   MMM_CLI_ALIGN_LEFT, true);
   c->y += fmax (h, MMM_CLI_KPI_ROW_PT - 1) + 1;
   if (reason != NULL)
     {
       char text[300];
       snprintf (text, sizeof text, "(%s)", reason);
       c->y += mmm_report_text (cr, c->x + 8, c->y, c->width - 8, "Sans Italic 6.5", text,
-                                   MMM_CLI_ALIGN_LEFT, true);
+                               MMM_CLI_ALIGN_LEFT, true);
     }
 }
 
@@ -519,8 +509,8 @@ mmm_report_page_kpis_sidecar (cairo_t *cr, const MmmReport *r, double w, double 
             const MmmKpiItem *items = s == 0 ? left : right;
             int first = s == 0 ? i : mmm_kpi_list_find (right, n_right, left[i].key);
             c.y += mmm_report_text (cr, c.x, c.y, c.width, "Sans Italic 7",
-                                        s == 0 ? "left turns" : "right turns", MMM_CLI_ALIGN_LEFT,
-                                        true);
+                                    s == 0 ? "left turns" : "right turns", MMM_CLI_ALIGN_LEFT,
+                                    true);
             if (first >= 0)
               mmm_report_wheel_table (cr, &c, items, first, end - i);
           }
@@ -609,8 +599,7 @@ mmm_report_page_plot (cairo_t *cr, const MmmReport *r, double w, double h, MmmPl
 }
 
 bool
-mmm_report_draw_page_cb (cairo_t *cr, double width_pt, double height_pt, int page,
-                             void *user_data)
+mmm_report_draw_page_cb (cairo_t *cr, double width_pt, double height_pt, int page, void *user_data)
 {
   const MmmReport *r = user_data;
   static const MmmPlotKind plots[]

@@ -29,4 +29,4 @@ typedef struct
 
 /* An MmmPlotPageFunc: draws page (0-based) of the report in user_data (an MmmReport). */
 bool mmm_report_draw_page_cb (cairo_t *cr, double width_pt, double height_pt, int page,
-                                  void *user_data);
+                              void *user_data);

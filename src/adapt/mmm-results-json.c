@@ -67,7 +67,8 @@ mmm_results_json_bool (FILE *out, int indent, const char *key, bool v, bool *fir
 
 static void
 mmm_results_json_location (FILE *out, int indent, const MmmKpiLocation *loc, const char *ay_name,
-                       const char *ay_g_name, const char *n_name, const char *cn_name, bool *first)
+                           const char *ay_g_name, const char *n_name, const char *cn_name,
+                           bool *first)
 {
   mmm_results_json_value (out, indent, "delta_deg", &loc->delta_deg, first);
   mmm_results_json_value (out, indent, "beta_deg", &loc->beta_deg, first);
@@ -86,15 +87,17 @@ mmm_results_json_derivatives (FILE *out, int indent, const MmmKpiDerivatives *d,
   mmm_results_json_value (out, indent, "stability_nm_per_deg", &d->stability_nm_per_deg, first);
   mmm_results_json_value (out, indent, "stability_cn_per_deg", &d->stability_cn_per_deg, first);
   mmm_results_json_value (out, indent, "dn_day_iso_delta_nm_per_g", &d->dn_day_iso_delta_nm_per_g,
-                      first);
-  mmm_results_json_value (out, indent, "dcn_day_iso_delta_per_g", &d->dcn_day_iso_delta_per_g, first);
-  mmm_results_json_value (out, indent, "dn_day_iso_beta_nm_per_g", &d->dn_day_iso_beta_nm_per_g, first);
+                          first);
+  mmm_results_json_value (out, indent, "dcn_day_iso_delta_per_g", &d->dcn_day_iso_delta_per_g,
+                          first);
+  mmm_results_json_value (out, indent, "dn_day_iso_beta_nm_per_g", &d->dn_day_iso_beta_nm_per_g,
+                          first);
   mmm_results_json_value (out, indent, "dcn_day_iso_beta_per_g", &d->dcn_day_iso_beta_per_g, first);
 }
 
 static void
 mmm_results_json_car_state (FILE *out, int indent, const char *key, const MmmKpiCarState *s,
-                        bool *first)
+                            bool *first)
 {
   mmm_results_json_key (out, indent, key, first);
   fputs ("{", out);
@@ -152,7 +155,7 @@ mmm_results_json_zones (FILE *out, int base, const MmmGrid *grid, const MmmKpis 
   mmm_results_json_open (out, base, "limit", first);
   f = true;
   mmm_results_json_location (out, base + 2, &k->limit, "grip_mps2", "grip_g", "balance_nm",
-                         "balance_cn", &f);
+                             "balance_cn", &f);
   /* What the number means: a tyre limit, or rollover / wheel lift / the grid's edge. */
   const char *limited_by = mmm_results_limited_by (grid, k);
   mmm_results_json_key (out, base + 2, "limited_by", &f);
@@ -164,22 +167,22 @@ mmm_results_json_zones (FILE *out, int base, const MmmGrid *grid, const MmmKpis 
   mmm_results_json_open (out, base, "max_steady_state", first);
   f = true;
   mmm_results_json_location (out, base + 2, &k->steady, "ay_mps2", "ay_g", "residual_n_nm",
-                         "residual_cn", &f);
+                             "residual_cn", &f);
   mmm_results_json_value (out, base + 2, "yaw_rate_radps", &k->steady_yaw_rate_radps, &f);
   mmm_results_json_value (out, base + 2, "radius_m", &k->steady_radius_m, &f);
   mmm_results_json_value (out, base + 2, "stability_index_per_g", &k->steady_stability_index_per_g,
-                      &f);
+                          &f);
   mmm_results_json_derivatives (out, base + 2, &k->steady_derivatives, &f);
   mmm_results_json_open (out, base + 2, "grid_crossing", &f);
   g = true;
   mmm_results_json_key (out, base + 4, "line", &g);
   mmm_results_json_string (out, k->crossing.ay_mps2.available
-                                ? (k->crossing_iso_delta ? "iso_delta" : "iso_beta")
-                                : "none");
+                                    ? (k->crossing_iso_delta ? "iso_delta" : "iso_beta")
+                                    : "none");
   mmm_results_json_key (out, base + 4, "crossings", &g);
   fprintf (out, "%d", k->n_crossings);
-  mmm_results_json_location (out, base + 4, &k->crossing, "ay_interpolated_mps2", "ay_interpolated_g",
-                         "residual_n_nm", "residual_cn", &g);
+  mmm_results_json_location (out, base + 4, &k->crossing, "ay_interpolated_mps2",
+                             "ay_interpolated_g", "residual_n_nm", "residual_cn", &g);
   mmm_results_json_value (out, base + 4, "ay_fresh_mps2", &k->crossing_ay_fresh_mps2, &g);
   mmm_results_json_close (out, base + 2);
   mmm_results_json_close (out, base);
@@ -201,16 +204,17 @@ mmm_results_json_zones (FILE *out, int base, const MmmGrid *grid, const MmmKpis 
 
   mmm_results_json_open (out, base, "ride_and_roll", first);
   f = true;
-  mmm_results_json_value (out, base + 2, "roll_gradient_deg_per_g", &k->roll_gradient_deg_per_g, &f);
+  mmm_results_json_value (out, base + 2, "roll_gradient_deg_per_g", &k->roll_gradient_deg_per_g,
+                          &f);
   mmm_results_json_value (out, base + 2, "tlltd_percent", &k->tlltd_percent, &f);
   mmm_results_json_value (out, base + 2, "roll_stiffness_front_nm_per_deg",
-                      &k->roll_stiffness_front_nm_per_deg, &f);
-  mmm_results_json_value (out, base + 2, "roll_stiffness_rear_nm_per_deg", &k->roll_stiffness_rear_nm_per_deg,
-                      &f);
+                          &k->roll_stiffness_front_nm_per_deg, &f);
+  mmm_results_json_value (out, base + 2, "roll_stiffness_rear_nm_per_deg",
+                          &k->roll_stiffness_rear_nm_per_deg, &f);
   mmm_results_json_value (out, base + 2, "understeer_gradient_road_deg_per_g",
-                      &k->understeer_gradient_road_deg_per_g, &f);
+                          &k->understeer_gradient_road_deg_per_g, &f);
   mmm_results_json_value (out, base + 2, "understeer_gradient_steer_deg_per_g",
-                      &k->understeer_gradient_steer_deg_per_g, &f);
+                          &k->understeer_gradient_steer_deg_per_g, &f);
   mmm_results_json_key (out, base + 2, "understeer_points", &f);
   fprintf (out, "%d", k->understeer_points);
   mmm_results_json_close (out, base);
@@ -229,14 +233,13 @@ mmm_results_json_sidecar (FILE *out, const MmmGrid *grid, const MmmSidecarKpis *
       bool f = true;
       mmm_results_json_key (out, 4, "turns", &f);
       mmm_results_json_string (out, i == 0 ? "Ay > 0; balance N < 0 is understeer"
-                                       : "Ay < 0; balance N > 0 is understeer");
+                                           : "Ay < 0; balance N > 0 is understeer");
       mmm_results_json_key (out, 4, "balance", &f);
       const MmmKpiLocation *lim = &sides[i]->limit;
-      mmm_results_json_string (out, lim->n_nm.available
-                                    ? mmm_kpi_balance_name (i ? MMM_KPI_SIDE_RIGHT
-                                                              : MMM_KPI_SIDE_LEFT,
-                                                            lim->n_nm.value, lim->cn.value)
-                                    : "unknown");
+      mmm_results_json_string (
+          out, lim->n_nm.available ? mmm_kpi_balance_name (
+                   i ? MMM_KPI_SIDE_RIGHT : MMM_KPI_SIDE_LEFT, lim->n_nm.value, lim->cn.value)
+                                   : "unknown");
       mmm_results_json_zones (out, 4, grid, sides[i], &f);
       mmm_results_json_close (out, 2);
     }
@@ -272,7 +275,9 @@ mmm_results_json_sidecar (FILE *out, const MmmGrid *grid, const MmmSidecarKpis *
       mmm_results_json_key (out, 4, "pull_n_nm", &f);
       mmm_results_json_number (out, t->pull_n_nm);
       mmm_results_json_key (out, 4, "pull_direction", &f);
-      mmm_results_json_string (out, t->pull_n_nm > 0 ? "left" : t->pull_n_nm < 0 ? "right" : "none");
+      mmm_results_json_string (out, t->pull_n_nm > 0   ? "left"
+                                    : t->pull_n_nm < 0 ? "right"
+                                                       : "none");
       mmm_results_json_key (out, 4, "pull_ay_mps2", &f);
       mmm_results_json_number (out, t->pull_ay_mps2);
     }
@@ -284,9 +289,10 @@ mmm_results_json_sidecar (FILE *out, const MmmGrid *grid, const MmmSidecarKpis *
     {
       mmm_results_json_open (out, 4, i == 0 ? "left_turn" : "right_turn", &f);
       bool g = true;
-      mmm_results_json_value (out, 6, "ay_mps2", i ? &sk->tip_limit_right_mps2 : &sk->tip_limit_left_mps2,
-                          &g);
-      mmm_results_json_value (out, 6, "ay_g", i ? &sk->tip_limit_right_g : &sk->tip_limit_left_g, &g);
+      mmm_results_json_value (out, 6, "ay_mps2",
+                              i ? &sk->tip_limit_right_mps2 : &sk->tip_limit_left_mps2, &g);
+      mmm_results_json_value (out, 6, "ay_g", i ? &sk->tip_limit_right_g : &sk->tip_limit_left_g,
+                              &g);
       int wheel = i ? sk->tip_wheel_right : sk->tip_wheel_left;
       mmm_results_json_key (out, 6, "lifting_wheel", &g);
       mmm_results_json_string (out, wheel >= 0 ? mmm_sidecar_wheel_name (wheel) : "none");

@@ -30,7 +30,8 @@ mmm_results_limited_by (const MmmGrid *grid, const MmmKpis *kpis)
             int jj = j + dj[d], kk = k + dk[d];
             if (jj < 0 || kk < 0 || jj >= grid->n_delta || kk >= grid->n_beta)
               continue;
-            if (mmm_grid_point (grid, jj, kk)->flags & (MMM_POINT_ROLLOVER | MMM_POINT_WHEEL_LIFTED))
+            if (mmm_grid_point (grid, jj, kk)->flags
+                & (MMM_POINT_ROLLOVER | MMM_POINT_WHEEL_LIFTED))
               return "rollover";
           }
       }

@@ -58,8 +58,8 @@ typedef struct
   MmmGrid *grid;            /* owned, never NULL after a successful run */
   MmmSteadyStateLine *line; /* owned; NULL when the line could not be solved */
   char line_error[MMM_ERROR_MESSAGE_MAX + MMM_ERROR_PATH_MAX]; /* why line is NULL, else "" */
-  MmmKpis kpis; /* zones 1-7: a car's (left turns); a sidecar's left turns, = sidecar.left */
-  bool is_sidecar;        /* setup.vehicle_type is MMM_VEHICLE_SIDECAR: sidecar is filled */
+  MmmKpis kpis;    /* zones 1-7: a car's (left turns); a sidecar's left turns, = sidecar.left */
+  bool is_sidecar; /* setup.vehicle_type is MMM_VEHICLE_SIDECAR: sidecar is filled */
   MmmSidecarKpis sidecar; /* both sides, trim, tip limits (mmm_sidecar_kpi_compute), exactly
                              what `mmm-cli run` prints for a sidecar */
 } MmmRunResult;

@@ -25,11 +25,11 @@ struct _MmmApplication
 G_DEFINE_FINAL_TYPE (MmmApplication, mmm_application, GTK_TYPE_APPLICATION)
 
 static const GOptionEntry mmm_application_options[] = {
-  { "setup", 's', 0, G_OPTION_ARG_FILENAME, NULL, N_("Open this setup file"), N_("FILE.yaml") },
+  { "setup", 's', 0, G_OPTION_ARG_FILENAME, NULL, N_ ("Open this setup file"), N_ ("FILE.yaml") },
   { "screenshot", 0, 0, G_OPTION_ARG_FILENAME, NULL,
-    N_("Run, save the window as a PNG image and quit"), N_("OUT.png") },
-  { "size", 0, 0, G_OPTION_ARG_STRING, NULL, N_("Window size for --screenshot"), N_("WxH") },
-  { "version", 0, 0, G_OPTION_ARG_NONE, NULL, N_("Print the version and quit"), NULL },
+    N_ ("Run, save the window as a PNG image and quit"), N_ ("OUT.png") },
+  { "size", 0, 0, G_OPTION_ARG_STRING, NULL, N_ ("Window size for --screenshot"), N_ ("WxH") },
+  { "version", 0, 0, G_OPTION_ARG_NONE, NULL, N_ ("Print the version and quit"), NULL },
   { NULL, 0, 0, 0, NULL, NULL, NULL },
 };
 
@@ -83,7 +83,7 @@ mmm_application_screenshot_timeout_cb (gpointer user_data)
   MmmApplication *self = MMM_APPLICATION (user_data);
 
   self->screenshot_timeout_id = 0;
-  g_printerr ("mmm: %s\n", _("no result within the time limit"));
+  g_printerr ("mmm: %s\n", _ ("no result within the time limit"));
   mmm_application_finish_screenshot (self, 1);
   return G_SOURCE_REMOVE;
 }
@@ -116,11 +116,10 @@ mmm_application_open_setup (MmmApplication *self, const char *path)
           mmm_application_finish_screenshot (self, 1);
           return;
         }
-      GtkWidget *dialog = gtk_message_dialog_new (GTK_WINDOW (window), GTK_DIALOG_MODAL,
-                                                  GTK_MESSAGE_ERROR, GTK_BUTTONS_CLOSE, "%s",
-                                                  _("The setup could not be opened"));
-      gtk_message_dialog_format_secondary_text (GTK_MESSAGE_DIALOG (dialog), "%s",
-                                                error->message);
+      GtkWidget *dialog
+          = gtk_message_dialog_new (GTK_WINDOW (window), GTK_DIALOG_MODAL, GTK_MESSAGE_ERROR,
+                                    GTK_BUTTONS_CLOSE, "%s", _ ("The setup could not be opened"));
+      gtk_message_dialog_format_secondary_text (GTK_MESSAGE_DIALOG (dialog), "%s", error->message);
       g_signal_connect (dialog, "response", G_CALLBACK (gtk_widget_destroy), NULL);
       gtk_widget_show (dialog);
     }
@@ -133,10 +132,9 @@ mmm_application_activate (GApplication *application)
   char bundled[4096];
 
   /* With no file named, the bundled Formula SAE car: something to look at at once. */
-  mmm_application_open_setup (self, self->setup_path != NULL
-                                        ? self->setup_path
-                                        : mmm_data_path ("setups/fsae.yaml", bundled,
-                                                         sizeof bundled));
+  mmm_application_open_setup (
+      self, self->setup_path != NULL ? self->setup_path
+                                     : mmm_data_path ("setups/fsae.yaml", bundled, sizeof bundled));
 }
 
 static void
@@ -166,7 +164,7 @@ mmm_application_handle_local_options (GApplication *application, GVariantDict *o
       && (sscanf (size, "%dx%d", &self->width, &self->height) != 2 || self->width < 200
           || self->height < 200))
     {
-      g_printerr ("mmm: %s\n", _("--size takes WIDTHxHEIGHT, e.g. 1366x768"));
+      g_printerr ("mmm: %s\n", _ ("--size takes WIDTHxHEIGHT, e.g. 1366x768"));
       return 2;
     }
   return -1;
@@ -190,16 +188,13 @@ mmm_application_about_action_cb (GSimpleAction *action, GVariant *param, gpointe
   static const char *const authors[] = { "The mmm developers", NULL };
 
   gtk_show_about_dialog (gtk_application_get_active_window (GTK_APPLICATION (user_data)),
-                         "program-name", "mmm",
-                         "logo-icon-name", MMM_APPLICATION_ID,
-                         "version", MMM_VERSION,
-                         "comments", _("Milliken Moment Diagrams and handling KPIs from a "
-                                       "vehicle model and Magic Formula 6.1 tyres"),
-                         "license-type", GTK_LICENSE_GPL_3_0,
-                         "authors", authors,
+                         "program-name", "mmm", "logo-icon-name", MMM_APPLICATION_ID, "version",
+                         MMM_VERSION, "comments",
+                         _ ("Milliken Moment Diagrams and handling KPIs from a "
+                            "vehicle model and Magic Formula 6.1 tyres"),
+                         "license-type", GTK_LICENSE_GPL_3_0, "authors", authors,
                          /* TRANSLATORS: your name(s), one per line */
-                         "translator-credits", _("translator-credits"),
-                         NULL);
+                         "translator-credits", _ ("translator-credits"), NULL);
 }
 
 static const GActionEntry mmm_application_actions[] = {
@@ -210,7 +205,8 @@ static const GActionEntry mmm_application_actions[] = {
 static void
 mmm_application_startup (GApplication *application)
 {
-  static const struct {
+  static const struct
+  {
     const char *action;
     const char *accels[3];
   } accels[] = {
@@ -270,7 +266,7 @@ static void
 mmm_application_init (MmmApplication *self)
 {
   g_application_add_main_option_entries (G_APPLICATION (self), mmm_application_options);
-  g_application_set_option_context_parameter_string (G_APPLICATION (self), _("[FILE.yaml]"));
+  g_application_set_option_context_parameter_string (G_APPLICATION (self), _ ("[FILE.yaml]"));
 }
 
 MmmApplication *
@@ -279,8 +275,8 @@ mmm_application_new (void)
   /* Non-unique: each invocation (tests, screenshots, a second setup) is its own
    * process and needs no session bus. */
   return g_object_new (MMM_TYPE_APPLICATION, "application-id", MMM_APPLICATION_ID, "flags",
-                       G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE,
-                       "resource-base-path", "/org/mmm/Mmm", NULL);
+                       G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE, "resource-base-path",
+                       "/org/mmm/Mmm", NULL);
 }
 
 int

@@ -15,14 +15,16 @@ struct _MmmDocument
 
 G_DEFINE_FINAL_TYPE (MmmDocument, mmm_document, G_TYPE_OBJECT)
 
-enum {
+enum
+{
   PROP_0,
   PROP_PATH,
   PROP_MODIFIED,
   N_PROPS
 };
 
-enum {
+enum
+{
   SIGNAL_CHANGED,
   SIGNAL_REPLACED,
   N_SIGNALS
@@ -48,33 +50,22 @@ mmm_document_get_property (GObject *object, guint prop_id, GValue *value, GParam
 
   switch (prop_id)
     {
-    case PROP_PATH:
-      g_value_set_string (value, self->path);
-      break;
-    case PROP_MODIFIED:
-      g_value_set_boolean (value, self->modified);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_PATH: g_value_set_string (value, self->path); break;
+    case PROP_MODIFIED: g_value_set_boolean (value, self->modified); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
 static void
-mmm_document_set_property (GObject *object, guint prop_id, const GValue *value,
-                           GParamSpec *pspec)
+mmm_document_set_property (GObject *object, guint prop_id, const GValue *value, GParamSpec *pspec)
 {
   MmmDocument *self = MMM_DOCUMENT (object);
 
   switch (prop_id)
     {
-    case PROP_PATH:
-      mmm_document_set_path (self, g_value_get_string (value));
-      break;
-    case PROP_MODIFIED:
-      mmm_document_set_modified (self, g_value_get_boolean (value));
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_PATH: mmm_document_set_path (self, g_value_get_string (value)); break;
+    case PROP_MODIFIED: mmm_document_set_modified (self, g_value_get_boolean (value)); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -87,20 +78,19 @@ mmm_document_class_init (MmmDocumentClass *klass)
   object_class->get_property = mmm_document_get_property;
   object_class->set_property = mmm_document_set_property;
 
-  mmm_document_props[PROP_PATH] =
-      g_param_spec_string ("path", NULL, NULL, NULL,
-                           G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
-  mmm_document_props[PROP_MODIFIED] =
-      g_param_spec_boolean ("modified", NULL, NULL, FALSE,
-                            G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  mmm_document_props[PROP_PATH]
+      = g_param_spec_string ("path", NULL, NULL, NULL,
+                             G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  mmm_document_props[PROP_MODIFIED]
+      = g_param_spec_boolean ("modified", NULL, NULL, FALSE,
+                              G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, mmm_document_props);
 
-  mmm_document_signals[SIGNAL_CHANGED] =
-      g_signal_new ("changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL,
-                    NULL, G_TYPE_NONE, 0);
-  mmm_document_signals[SIGNAL_REPLACED] =
-      g_signal_new ("replaced", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL,
-                    NULL, G_TYPE_NONE, 0);
+  mmm_document_signals[SIGNAL_CHANGED] = g_signal_new (
+      "changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  mmm_document_signals[SIGNAL_REPLACED]
+      = g_signal_new ("replaced", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                      G_TYPE_NONE, 0);
 }
 
 static void
@@ -197,5 +187,5 @@ mmm_document_dup_display_name (MmmDocument *self)
     return g_path_get_basename (self->path);
   if (self->setup.name[0] != '\0')
     return g_strdup (self->setup.name);
-  return g_strdup (_("Untitled setup"));
+  return g_strdup (_ ("Untitled setup"));
 }

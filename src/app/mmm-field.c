@@ -1,7 +1,8 @@
 #include "mmm-field.h"
 
 /* What a spin button's handler needs; freed with the handler. */
-typedef struct {
+typedef struct
+{
   const MmmFieldSpec *spec;
   MmmDocument *document; /* not owned: the panel owns it and outlives its children */
 } MmmFieldClosure;
@@ -25,7 +26,7 @@ mmm_field_value_changed_cb (GtkSpinButton *spin, MmmFieldClosure *closure)
   if (spec->type == MMM_FIELD_INT)
     {
       int *target = &G_STRUCT_MEMBER (int, setup, spec->setup_offset);
-      int value = (int) shown;
+      int value = (int)shown;
       if (*target == value)
         return;
       *target = value;
@@ -50,8 +51,7 @@ mmm_field_closure_free (gpointer data, GClosure *closure)
 }
 
 void
-mmm_field_connect (gpointer panel, const MmmFieldSpec *specs, guint n_specs,
-                   MmmDocument *document)
+mmm_field_connect (gpointer panel, const MmmFieldSpec *specs, guint n_specs, MmmDocument *document)
 {
   for (guint i = 0; i < n_specs; i++)
     {
@@ -65,8 +65,7 @@ mmm_field_connect (gpointer panel, const MmmFieldSpec *specs, guint n_specs,
 }
 
 void
-mmm_field_load (gpointer panel, const MmmFieldSpec *specs, guint n_specs,
-                const MmmSetup *setup)
+mmm_field_load (gpointer panel, const MmmFieldSpec *specs, guint n_specs, const MmmSetup *setup)
 {
   for (guint i = 0; i < n_specs; i++)
     {
@@ -77,8 +76,8 @@ mmm_field_load (gpointer panel, const MmmFieldSpec *specs, guint n_specs,
       if (spec->type == MMM_FIELD_INT)
         shown = G_STRUCT_MEMBER (int, setup, spec->setup_offset);
       else
-        shown = mmm_unit_to_display (spec->unit,
-                                     G_STRUCT_MEMBER (double, setup, spec->setup_offset));
+        shown
+            = mmm_unit_to_display (spec->unit, G_STRUCT_MEMBER (double, setup, spec->setup_offset));
       g_signal_handlers_block_matched (spin, G_SIGNAL_MATCH_FUNC, 0, 0, NULL,
                                        mmm_field_value_changed_cb, NULL);
       gtk_spin_button_set_value (spin, shown);
@@ -112,8 +111,8 @@ mmm_field_set_widget_invalid (GtkWidget *widget, const char *reason)
 }
 
 gboolean
-mmm_field_mark_invalid (gpointer panel, const MmmFieldSpec *specs, guint n_specs,
-                        const char *key, const char *reason)
+mmm_field_mark_invalid (gpointer panel, const MmmFieldSpec *specs, guint n_specs, const char *key,
+                        const char *reason)
 {
   for (guint i = 0; i < n_specs; i++)
     if (g_strcmp0 (specs[i].key, key) == 0)

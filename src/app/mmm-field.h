@@ -12,21 +12,26 @@
 
 G_BEGIN_DECLS
 
-typedef enum {
+typedef enum
+{
   MMM_FIELD_DOUBLE = 0,
   MMM_FIELD_INT,
 } MmmFieldType;
 
-typedef struct {
+typedef struct
+{
   gsize widget_offset; /* G_STRUCT_OFFSET (Panel, some_spin): a GtkSpinButton * member */
   gsize setup_offset;  /* offsetof (MmmSetup, car.mass_kg) */
   MmmFieldType type;
   MmmUnit unit;
-  const char *key;     /* the setup key mmm_setup_validate reports, for marks */
+  const char *key; /* the setup key mmm_setup_validate reports, for marks */
 } MmmFieldSpec;
 
-#define MMM_FIELD_SPIN(panel, setup, spin, member, field_type, field_unit, field_key) \
-  { G_STRUCT_OFFSET (panel, spin), G_STRUCT_OFFSET (setup, member), field_type, field_unit, field_key }
+#define MMM_FIELD_SPIN(panel, setup, spin, member, field_type, field_unit, field_key)              \
+  {                                                                                                \
+    G_STRUCT_OFFSET (panel, spin), G_STRUCT_OFFSET (setup, member), field_type, field_unit,        \
+        field_key                                                                                  \
+  }
 
 /* Connects "value-changed" of every row's spin button: the value is converted
  * to SI, written into document's setup and mmm_document_changed is called. */

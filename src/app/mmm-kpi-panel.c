@@ -10,7 +10,8 @@
  * by side (value, value_right) without C_N, which would not fit twice; its
  * deltas go under the values (grid row `row_index + 1`, empty for a car, so
  * GtkGrid gives it no height), as two more columns would not fit at 1366 px. */
-typedef struct {
+typedef struct
+{
   const MmmKpiRow *row;
   int row_index;
   GtkLabel *value;
@@ -20,7 +21,8 @@ typedef struct {
   GtkLabel *delta_right;
 } MmmKpiPanelRow;
 
-enum {
+enum
+{
   MMM_KPI_COLUMN_NAME = 0,
   MMM_KPI_COLUMN_VALUE,
   MMM_KPI_COLUMN_VALUE_RIGHT,
@@ -29,7 +31,8 @@ enum {
 };
 
 /* Per-wheel quantities of the car state zones. */
-enum {
+enum
+{
   MMM_KPI_WHEEL_FY = 0,
   MMM_KPI_WHEEL_SA,
   MMM_KPI_WHEEL_FZ,
@@ -37,7 +40,8 @@ enum {
   MMM_KPI_WHEEL_N_QUANTITIES
 };
 
-typedef struct {
+typedef struct
+{
   GtkLabel *title; /* "Left turn" or "Right turn" for a sidecar, "" for a car */
   GtkLabel *names[MMM_MAX_WHEELS];
   GtkLabel *quantities[MMM_KPI_WHEEL_N_QUANTITIES];
@@ -61,9 +65,9 @@ struct _MmmKpiPanel
 
   MmmResult *result;
   MmmResult *baseline;
-  GArray *rows; /* MmmKpiPanelRow */
+  GArray *rows;                              /* MmmKpiPanelRow */
   GtkLabel *headings[MMM_KPI_ZONE_COUNT][2]; /* "Left turn", "Right turn" above the values */
-  MmmKpiPanelWheels wheels[2][2]; /* [zone 3, zone 5][left, right turns] */
+  MmmKpiPanelWheels wheels[2][2];            /* [zone 3, zone 5][left, right turns] */
   GtkLabel *sidecar_values[MMM_KPI_SIDECAR_N_ROWS];
 };
 
@@ -74,7 +78,9 @@ static const char *const mmm_kpi_panel_unavailable = "—";
 /* For xgettext only: the sidecar's wheel names as the core spells them
  * (mmm-sidecar-model.c), looked up with _() in mmm_kpi_panel_show_wheels. */
 static const char *const mmm_kpi_panel_sidecar_wheels[] G_GNUC_UNUSED = {
-  N_("front"), N_("rear"), N_("side"),
+  N_ ("front"),
+  N_ ("rear"),
+  N_ ("side"),
 };
 
 static GtkLabel *
@@ -94,8 +100,8 @@ static GtkGrid *
 mmm_kpi_panel_zone_grid (MmmKpiPanel *self, MmmKpiZone zone)
 {
   GtkGrid *grids[MMM_KPI_ZONE_COUNT] = {
-    self->entry_grid, self->limit_grid,        self->limit_state_grid, self->steady_grid,
-    self->steady_state_grid, self->yaw_grid, self->roll_grid,
+    self->entry_grid,        self->limit_grid, self->limit_state_grid, self->steady_grid,
+    self->steady_state_grid, self->yaw_grid,   self->roll_grid,
   };
   return grids[zone];
 }
@@ -114,12 +120,12 @@ mmm_kpi_panel_build_rows (MmmKpiPanel *self)
       if (next_row[zone] == 0)
         {
           /* Row 0: the turn directions of a sidecar, hidden for a car. */
-          self->headings[zone][0] = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE, 0, 1.0f,
-                                                             "mmm-column-heading");
-          self->headings[zone][1] = mmm_kpi_panel_add_label (
-              grid, MMM_KPI_COLUMN_VALUE_RIGHT, 0, 1.0f, "mmm-column-heading");
-          gtk_label_set_text (self->headings[zone][0], _("Left turn"));
-          gtk_label_set_text (self->headings[zone][1], _("Right turn"));
+          self->headings[zone][0]
+              = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE, 0, 1.0f, "mmm-column-heading");
+          self->headings[zone][1] = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE_RIGHT, 0,
+                                                             1.0f, "mmm-column-heading");
+          gtk_label_set_text (self->headings[zone][0], _ ("Left turn"));
+          gtk_label_set_text (self->headings[zone][1], _ ("Right turn"));
           next_row[zone] = 1;
         }
       int r = next_row[zone];
@@ -127,19 +133,18 @@ mmm_kpi_panel_build_rows (MmmKpiPanel *self)
       MmmKpiPanelRow row = { .row = &rows[i], .row_index = r };
       GtkLabel *name = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_NAME, r, 0.0f, NULL);
 
-      gtk_label_set_text (name, _(rows[i].label));
+      gtk_label_set_text (name, _ (rows[i].label));
       gtk_widget_set_hexpand (GTK_WIDGET (name), TRUE);
       /* A sidecar's two value columns must not widen the window at 1366 px:
        * names give way (full text in the tooltip), numbers never do. */
       gtk_label_set_ellipsize (name, PANGO_ELLIPSIZE_END);
       gtk_label_set_width_chars (name, 16);
-      gtk_widget_set_tooltip_text (GTK_WIDGET (name), _(rows[i].label));
+      gtk_widget_set_tooltip_text (GTK_WIDGET (name), _ (rows[i].label));
       row.value = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE, r, 1.0f, "mmm-kpi-value");
-      row.value_right = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE_RIGHT, r, 1.0f,
-                                                 "mmm-kpi-value");
+      row.value_right
+          = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE_RIGHT, r, 1.0f, "mmm-kpi-value");
       row.cn = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_CN, r, 1.0f, "mmm-kpi-value");
-      gtk_style_context_add_class (gtk_widget_get_style_context (GTK_WIDGET (row.cn)),
-                                   "dim-label");
+      gtk_style_context_add_class (gtk_widget_get_style_context (GTK_WIDGET (row.cn)), "dim-label");
       row.delta = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_DELTA, r, 1.0f, "mmm-kpi-value");
       row.delta_right = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE_RIGHT, r + 1, 1.0f,
                                                  "mmm-kpi-value");
@@ -153,21 +158,24 @@ static void
 mmm_kpi_panel_build_wheels (GtkGrid *grid, MmmKpiPanelWheels *wheels, int first_row)
 {
   static const char *const quantities[MMM_KPI_WHEEL_N_QUANTITIES] = {
-    N_("Fy (N)"), N_("SA (deg)"), N_("Fz (N)"), N_("IA (deg)"),
+    N_ ("Fy (N)"),
+    N_ ("SA (deg)"),
+    N_ ("Fz (N)"),
+    N_ ("IA (deg)"),
   };
 
   wheels->title = mmm_kpi_panel_add_label (grid, 0, first_row, 0.0f, "mmm-column-heading");
   for (int w = 0; w < MMM_MAX_WHEELS; w++)
     {
-      wheels->names[w] = mmm_kpi_panel_add_label (grid, w + 1, first_row, 1.0f,
-                                                  "mmm-column-heading");
+      wheels->names[w]
+          = mmm_kpi_panel_add_label (grid, w + 1, first_row, 1.0f, "mmm-column-heading");
       gtk_widget_set_hexpand (GTK_WIDGET (wheels->names[w]), TRUE);
     }
   for (int q = 0; q < MMM_KPI_WHEEL_N_QUANTITIES; q++)
     {
       int r = first_row + q + 1;
       wheels->quantities[q] = mmm_kpi_panel_add_label (grid, 0, r, 0.0f, NULL);
-      gtk_label_set_text (wheels->quantities[q], _(quantities[q]));
+      gtk_label_set_text (wheels->quantities[q], _ (quantities[q]));
       for (int w = 0; w < MMM_MAX_WHEELS; w++)
         wheels->cells[q][w] = mmm_kpi_panel_add_label (grid, w + 1, r, 1.0f, "mmm-kpi-value");
     }
@@ -192,7 +200,7 @@ mmm_kpi_panel_set_unavailable (GtkLabel *label, const char *reason)
 {
   gtk_label_set_text (label, mmm_kpi_panel_unavailable);
   /* Core reasons are English; a translation is used when the catalogue has one. */
-  gtk_widget_set_tooltip_text (GTK_WIDGET (label), reason != NULL ? _(reason) : NULL);
+  gtk_widget_set_tooltip_text (GTK_WIDGET (label), reason != NULL ? _ (reason) : NULL);
   gtk_style_context_add_class (gtk_widget_get_style_context (GTK_WIDGET (label)),
                                "mmm-kpi-unavailable");
 }
@@ -232,8 +240,8 @@ mmm_kpi_panel_set_delta (GtkLabel *label, const MmmKpiRow *row, const MmmKpiValu
     gtk_style_context_add_class (style, "mmm-delta-better");
   else if (verdict < 0)
     gtk_style_context_add_class (style, "mmm-delta-worse");
-  g_autofree char *tip = g_strdup_printf (_("Baseline: %.*f %s"), row->digits,
-                                          baseline->value * row->scale, _(row->unit));
+  g_autofree char *tip = g_strdup_printf (_ ("Baseline: %.*f %s"), row->digits,
+                                          baseline->value * row->scale, _ (row->unit));
   gtk_widget_set_tooltip_text (GTK_WIDGET (label), tip);
 }
 
@@ -248,9 +256,9 @@ mmm_kpi_panel_show_value (GtkLabel *label, const MmmKpiRow *row, const MmmKpis *
       return;
     }
   gboolean edge = mmm_kpi_row_at_grid_edge (row, kpis);
-  mmm_kpi_panel_set_number (label, value->value * row->scale, row->digits, _(row->unit),
-                            edge ? _("On the edge of the grid: the true extreme may lie "
-                                     "outside it; widen the δ or β range")
+  mmm_kpi_panel_set_number (label, value->value * row->scale, row->digits, _ (row->unit),
+                            edge ? _ ("On the edge of the grid: the true extreme may lie "
+                                      "outside it; widen the δ or β range")
                                  : NULL);
   GtkStyleContext *style = gtk_widget_get_style_context (GTK_WIDGET (label));
   if (edge)
@@ -275,9 +283,8 @@ mmm_kpi_panel_show_row (MmmKpiPanelRow *row, const MmmKpis *kpis, const MmmKpis 
     {
       mmm_kpi_panel_show_value (row->value_right, row->row, right);
       mmm_kpi_panel_set_delta (row->delta_right, row->row, mmm_kpi_row_value (row->row, right),
-                               right_baseline != NULL
-                                   ? mmm_kpi_row_value (row->row, right_baseline)
-                                   : NULL);
+                               right_baseline != NULL ? mmm_kpi_row_value (row->row, right_baseline)
+                                                      : NULL);
     }
   if (cn == NULL)
     gtk_label_set_text (row->cn, "");
@@ -286,10 +293,10 @@ mmm_kpi_panel_show_row (MmmKpiPanelRow *row, const MmmKpis *kpis, const MmmKpis 
   else
     {
       /* TRANSLATORS: the yaw moment coefficient, e.g. "C_N −0.0123" */
-      g_autofree char *text = g_strdup_printf (_("C_N %.4f"), cn->value);
+      g_autofree char *text = g_strdup_printf (_ ("C_N %.4f"), cn->value);
       gtk_label_set_text (row->cn, text);
       gtk_widget_set_tooltip_text (GTK_WIDGET (row->cn),
-                                   _("Yaw moment coefficient C_N = N / (m g l)"));
+                                   _ ("Yaw moment coefficient C_N = N / (m g l)"));
     }
   mmm_kpi_panel_set_delta (row->delta, row->row, mmm_kpi_row_value (row->row, kpis),
                            baseline != NULL ? mmm_kpi_row_value (row->row, baseline) : NULL);
@@ -304,7 +311,7 @@ mmm_kpi_panel_show_wheels (MmmKpiPanelWheels *wheels, const MmmKpiCarState *stat
       gboolean present = state != NULL && w < state->n_wheels;
       /* The core's names ("fl" ... or a sidecar's "front", "rear", "side"), in
        * capitals as column headings; the sidecar's words are translated. */
-      g_autofree char *name = present ? g_utf8_strup (_(state->wheel_names[w]), -1) : NULL;
+      g_autofree char *name = present ? g_utf8_strup (_ (state->wheel_names[w]), -1) : NULL;
 
       gtk_label_set_text (wheels->names[w], present ? name : "");
       for (int q = 0; q < MMM_KPI_WHEEL_N_QUANTITIES; q++)
@@ -322,14 +329,17 @@ mmm_kpi_panel_show_wheels (MmmKpiPanelWheels *wheels, const MmmKpiCarState *stat
             }
           const MmmKpiWheel *wheel = &state->wheels[w];
           const MmmKpiValue *values[MMM_KPI_WHEEL_N_QUANTITIES] = {
-            &wheel->fy_n, &wheel->sa_deg, &wheel->fz_n, &wheel->ia_deg,
+            &wheel->fy_n,
+            &wheel->sa_deg,
+            &wheel->fz_n,
+            &wheel->ia_deg,
           };
           static const int digits[MMM_KPI_WHEEL_N_QUANTITIES] = { 0, 2, 0, 2 };
           if (!values[q]->available)
             mmm_kpi_panel_set_unavailable (cell, values[q]->reason);
           else
             mmm_kpi_panel_set_number (cell, values[q]->value, digits[q], NULL,
-                                      wheel->lifted ? _("This wheel has lifted") : NULL);
+                                      wheel->lifted ? _ ("This wheel has lifted") : NULL);
         }
     }
 }
@@ -360,8 +370,8 @@ mmm_kpi_panel_show_sides (MmmKpiPanel *self, gboolean sidecar)
         gtk_widget_set_visible (GTK_WIDGET (self->headings[z][side]), sidecar);
   for (int z = 0; z < 2; z++)
     {
-      gtk_label_set_text (self->wheels[z][0].title, sidecar ? _("Left turn") : "");
-      gtk_label_set_text (self->wheels[z][1].title, _("Right turn"));
+      gtk_label_set_text (self->wheels[z][0].title, sidecar ? _ ("Left turn") : "");
+      gtk_label_set_text (self->wheels[z][1].title, _ ("Right turn"));
       if (!sidecar)
         mmm_kpi_panel_show_wheel_block (&self->wheels[z][1], FALSE);
     }
@@ -519,7 +529,7 @@ mmm_kpi_panel_init (MmmKpiPanel *self)
       mmm_kpi_panel_build_wheels (self->steady_state_grid, &self->wheels[1][side], first_row);
     }
   mmm_kpi_sidecar_build (self->sidecar_grid, self->sidecar_values);
-  mmm_kpi_panel_clear (self, _("No result yet: run the simulation"));
+  mmm_kpi_panel_clear (self, _ ("No result yet: run the simulation"));
 }
 
 GtkWidget *

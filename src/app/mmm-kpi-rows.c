@@ -8,83 +8,92 @@
 #define RAD_TO_DEG (180.0 / G_PI)
 
 /* Derivative rows shared by zones 1, 2 and 4. */
-#define DERIVATIVE_ROWS(prefix, zone, member)                                                \
-  { prefix ".control", zone, N_("Control ∂N/∂δ"), N_("N·m/deg"),                               \
-    OFF (member.control_nm_per_deg), OFF (member.control_cn_per_deg), NONE, 1.0, 1,            \
-    MMM_KPI_BETTER_HIGHER },                                                                   \
-  { prefix ".stability", zone, N_("Stability ∂N/∂β"), N_("N·m/deg"),                           \
-    OFF (member.stability_nm_per_deg), OFF (member.stability_cn_per_deg), NONE, 1.0, 1,        \
-    MMM_KPI_BETTER_HIGHER }
+#define DERIVATIVE_ROWS(prefix, zone, member)                                                      \
+  { prefix ".control",                                                                             \
+    zone,                                                                                          \
+    N_ ("Control ∂N/∂δ"),                                                                          \
+    N_ ("N·m/deg"),                                                                                \
+    OFF (member.control_nm_per_deg),                                                               \
+    OFF (member.control_cn_per_deg),                                                               \
+    NONE,                                                                                          \
+    1.0,                                                                                           \
+    1,                                                                                             \
+    MMM_KPI_BETTER_HIGHER },                                                                       \
+  {                                                                                                \
+    prefix ".stability", zone, N_ ("Stability ∂N/∂β"), N_ ("N·m/deg"),                             \
+        OFF (member.stability_nm_per_deg), OFF (member.stability_cn_per_deg), NONE, 1.0, 1,        \
+        MMM_KPI_BETTER_HIGHER                                                                      \
+  }
 
 static const MmmKpiRow mmm_kpi_row_table[] = {
   DERIVATIVE_ROWS ("entry", MMM_KPI_ZONE_ENTRY, entry),
-  { "entry.dn_day_iso_delta", MMM_KPI_ZONE_ENTRY, N_("∂N/∂Ay along iso-δ"), N_("N·m/g"),
+  { "entry.dn_day_iso_delta", MMM_KPI_ZONE_ENTRY, N_ ("∂N/∂Ay along iso-δ"), N_ ("N·m/g"),
     OFF (entry.dn_day_iso_delta_nm_per_g), OFF (entry.dcn_day_iso_delta_per_g), NONE, 1.0, 0,
     MMM_KPI_BETTER_NONE },
-  { "entry.dn_day_iso_beta", MMM_KPI_ZONE_ENTRY, N_("∂N/∂Ay along iso-β"), N_("N·m/g"),
+  { "entry.dn_day_iso_beta", MMM_KPI_ZONE_ENTRY, N_ ("∂N/∂Ay along iso-β"), N_ ("N·m/g"),
     OFF (entry.dn_day_iso_beta_nm_per_g), OFF (entry.dcn_day_iso_beta_per_g), NONE, 1.0, 0,
     MMM_KPI_BETTER_NONE },
 
-  { "limit.grip", MMM_KPI_ZONE_LIMIT, N_("Grip Ay"), N_("g"), OFF (limit.ay_g), NONE,
+  { "limit.grip", MMM_KPI_ZONE_LIMIT, N_ ("Grip Ay"), N_ ("g"), OFF (limit.ay_g), NONE,
     OFF (limit.at_grid_edge), 1.0, 3, MMM_KPI_BETTER_HIGHER },
-  { "limit.balance", MMM_KPI_ZONE_LIMIT, N_("Balance N"), N_("N·m"), OFF (limit.n_nm),
+  { "limit.balance", MMM_KPI_ZONE_LIMIT, N_ ("Balance N"), N_ ("N·m"), OFF (limit.n_nm),
     OFF (limit.cn), NONE, 1.0, 0, MMM_KPI_BETTER_SMALLER_MAGNITUDE },
-  { "limit.delta", MMM_KPI_ZONE_LIMIT, N_("at steer δ"), N_("deg"), OFF (limit.delta_deg), NONE,
+  { "limit.delta", MMM_KPI_ZONE_LIMIT, N_ ("at steer δ"), N_ ("deg"), OFF (limit.delta_deg), NONE,
     NONE, 1.0, 1, MMM_KPI_BETTER_NONE },
-  { "limit.beta", MMM_KPI_ZONE_LIMIT, N_("at body slip β"), N_("deg"), OFF (limit.beta_deg),
-    NONE, NONE, 1.0, 2, MMM_KPI_BETTER_NONE },
+  { "limit.beta", MMM_KPI_ZONE_LIMIT, N_ ("at body slip β"), N_ ("deg"), OFF (limit.beta_deg), NONE,
+    NONE, 1.0, 2, MMM_KPI_BETTER_NONE },
   DERIVATIVE_ROWS ("limit", MMM_KPI_ZONE_LIMIT, limit_derivatives),
 
-  { "steady.grip", MMM_KPI_ZONE_STEADY, N_("Steady-state Ay"), N_("g"), OFF (steady.ay_g), NONE,
+  { "steady.grip", MMM_KPI_ZONE_STEADY, N_ ("Steady-state Ay"), N_ ("g"), OFF (steady.ay_g), NONE,
     OFF (steady.at_grid_edge), 1.0, 3, MMM_KPI_BETTER_HIGHER },
-  { "steady.delta", MMM_KPI_ZONE_STEADY, N_("at steer δ"), N_("deg"), OFF (steady.delta_deg),
+  { "steady.delta", MMM_KPI_ZONE_STEADY, N_ ("at steer δ"), N_ ("deg"), OFF (steady.delta_deg),
     NONE, NONE, 1.0, 1, MMM_KPI_BETTER_NONE },
-  { "steady.beta", MMM_KPI_ZONE_STEADY, N_("at body slip β"), N_("deg"), OFF (steady.beta_deg),
+  { "steady.beta", MMM_KPI_ZONE_STEADY, N_ ("at body slip β"), N_ ("deg"), OFF (steady.beta_deg),
     NONE, NONE, 1.0, 2, MMM_KPI_BETTER_NONE },
-  { "steady.yaw_rate", MMM_KPI_ZONE_STEADY, N_("Yaw rate r"), N_("deg/s"),
+  { "steady.yaw_rate", MMM_KPI_ZONE_STEADY, N_ ("Yaw rate r"), N_ ("deg/s"),
     OFF (steady_yaw_rate_radps), NONE, NONE, RAD_TO_DEG, 1, MMM_KPI_BETTER_NONE },
-  { "steady.radius", MMM_KPI_ZONE_STEADY, N_("Radius R"), N_("m"), OFF (steady_radius_m), NONE,
+  { "steady.radius", MMM_KPI_ZONE_STEADY, N_ ("Radius R"), N_ ("m"), OFF (steady_radius_m), NONE,
     NONE, 1.0, 1, MMM_KPI_BETTER_NONE },
-  { "steady.stability_index", MMM_KPI_ZONE_STEADY, N_("Stability index"), N_("1/g"),
+  { "steady.stability_index", MMM_KPI_ZONE_STEADY, N_ ("Stability index"), N_ ("1/g"),
     OFF (steady_stability_index_per_g), NONE, NONE, 1.0, 4, MMM_KPI_BETTER_LOWER },
   DERIVATIVE_ROWS ("steady", MMM_KPI_ZONE_STEADY, steady_derivatives),
-  { "steady.crossing", MMM_KPI_ZONE_STEADY, N_("Best grid N = 0 crossing"), N_("g"),
+  { "steady.crossing", MMM_KPI_ZONE_STEADY, N_ ("Best grid N = 0 crossing"), N_ ("g"),
     OFF (crossing.ay_g), NONE, OFF (crossing.at_grid_edge), 1.0, 3, MMM_KPI_BETTER_NONE },
-  { "steady.crossing_residual", MMM_KPI_ZONE_STEADY, N_("its residual N"), N_("N·m"),
+  { "steady.crossing_residual", MMM_KPI_ZONE_STEADY, N_ ("its residual N"), N_ ("N·m"),
     OFF (crossing.n_nm), NONE, NONE, 1.0, 1, MMM_KPI_BETTER_NONE },
 
-  { "yaw.max", MMM_KPI_ZONE_YAW, N_("Largest N"), N_("N·m"), OFF (yaw_max.n_nm),
-    OFF (yaw_max.cn), OFF (yaw_max.at_grid_edge), 1.0, 0, MMM_KPI_BETTER_HIGHER },
-  { "yaw.max_delta", MMM_KPI_ZONE_YAW, N_("at steer δ"), N_("deg"), OFF (yaw_max.delta_deg), NONE,
+  { "yaw.max", MMM_KPI_ZONE_YAW, N_ ("Largest N"), N_ ("N·m"), OFF (yaw_max.n_nm), OFF (yaw_max.cn),
+    OFF (yaw_max.at_grid_edge), 1.0, 0, MMM_KPI_BETTER_HIGHER },
+  { "yaw.max_delta", MMM_KPI_ZONE_YAW, N_ ("at steer δ"), N_ ("deg"), OFF (yaw_max.delta_deg), NONE,
     NONE, 1.0, 1, MMM_KPI_BETTER_NONE },
-  { "yaw.max_beta", MMM_KPI_ZONE_YAW, N_("at body slip β"), N_("deg"), OFF (yaw_max.beta_deg),
+  { "yaw.max_beta", MMM_KPI_ZONE_YAW, N_ ("at body slip β"), N_ ("deg"), OFF (yaw_max.beta_deg),
     NONE, NONE, 1.0, 2, MMM_KPI_BETTER_NONE },
-  { "yaw.max_ay", MMM_KPI_ZONE_YAW, N_("at Ay"), N_("g"), OFF (yaw_max.ay_g), NONE, NONE, 1.0, 3,
+  { "yaw.max_ay", MMM_KPI_ZONE_YAW, N_ ("at Ay"), N_ ("g"), OFF (yaw_max.ay_g), NONE, NONE, 1.0, 3,
     MMM_KPI_BETTER_NONE },
-  { "yaw.max_accel", MMM_KPI_ZONE_YAW, N_("N / Izz"), N_("rad/s²"), OFF (yaw_max_accel_radps2),
+  { "yaw.max_accel", MMM_KPI_ZONE_YAW, N_ ("N / Izz"), N_ ("rad/s²"), OFF (yaw_max_accel_radps2),
     NONE, NONE, 1.0, 2, MMM_KPI_BETTER_HIGHER },
-  { "yaw.min", MMM_KPI_ZONE_YAW, N_("Smallest N"), N_("N·m"), OFF (yaw_min.n_nm), OFF (yaw_min.cn),
-    OFF (yaw_min.at_grid_edge), 1.0, 0, MMM_KPI_BETTER_LOWER },
-  { "yaw.min_delta", MMM_KPI_ZONE_YAW, N_("at steer δ"), N_("deg"), OFF (yaw_min.delta_deg), NONE,
+  { "yaw.min", MMM_KPI_ZONE_YAW, N_ ("Smallest N"), N_ ("N·m"), OFF (yaw_min.n_nm),
+    OFF (yaw_min.cn), OFF (yaw_min.at_grid_edge), 1.0, 0, MMM_KPI_BETTER_LOWER },
+  { "yaw.min_delta", MMM_KPI_ZONE_YAW, N_ ("at steer δ"), N_ ("deg"), OFF (yaw_min.delta_deg), NONE,
     NONE, 1.0, 1, MMM_KPI_BETTER_NONE },
-  { "yaw.min_beta", MMM_KPI_ZONE_YAW, N_("at body slip β"), N_("deg"), OFF (yaw_min.beta_deg),
+  { "yaw.min_beta", MMM_KPI_ZONE_YAW, N_ ("at body slip β"), N_ ("deg"), OFF (yaw_min.beta_deg),
     NONE, NONE, 1.0, 2, MMM_KPI_BETTER_NONE },
-  { "yaw.min_ay", MMM_KPI_ZONE_YAW, N_("at Ay"), N_("g"), OFF (yaw_min.ay_g), NONE, NONE, 1.0, 3,
+  { "yaw.min_ay", MMM_KPI_ZONE_YAW, N_ ("at Ay"), N_ ("g"), OFF (yaw_min.ay_g), NONE, NONE, 1.0, 3,
     MMM_KPI_BETTER_NONE },
 
-  { "roll.gradient", MMM_KPI_ZONE_ROLL, N_("Roll gradient"), N_("deg/g"),
+  { "roll.gradient", MMM_KPI_ZONE_ROLL, N_ ("Roll gradient"), N_ ("deg/g"),
     OFF (roll_gradient_deg_per_g), NONE, NONE, 1.0, 2, MMM_KPI_BETTER_SMALLER_MAGNITUDE },
-  { "roll.tlltd", MMM_KPI_ZONE_ROLL, N_("TLLTD (front)"), N_("%"), OFF (tlltd_percent), NONE, NONE,
-    1.0, 1, MMM_KPI_BETTER_NONE },
-  { "roll.stiffness_front", MMM_KPI_ZONE_ROLL, N_("Roll stiffness front"), N_("N·m/deg"),
+  { "roll.tlltd", MMM_KPI_ZONE_ROLL, N_ ("TLLTD (front)"), N_ ("%"), OFF (tlltd_percent), NONE,
+    NONE, 1.0, 1, MMM_KPI_BETTER_NONE },
+  { "roll.stiffness_front", MMM_KPI_ZONE_ROLL, N_ ("Roll stiffness front"), N_ ("N·m/deg"),
     OFF (roll_stiffness_front_nm_per_deg), NONE, NONE, 1.0, 0, MMM_KPI_BETTER_NONE },
-  { "roll.stiffness_rear", MMM_KPI_ZONE_ROLL, N_("Roll stiffness rear"), N_("N·m/deg"),
+  { "roll.stiffness_rear", MMM_KPI_ZONE_ROLL, N_ ("Roll stiffness rear"), N_ ("N·m/deg"),
     OFF (roll_stiffness_rear_nm_per_deg), NONE, NONE, 1.0, 0, MMM_KPI_BETTER_NONE },
-  { "roll.understeer_road", MMM_KPI_ZONE_ROLL, N_("Understeer gradient (road wheel)"),
-    N_("deg/g"), OFF (understeer_gradient_road_deg_per_g), NONE, NONE, 1.0, 3,
+  { "roll.understeer_road", MMM_KPI_ZONE_ROLL, N_ ("Understeer gradient (road wheel)"),
+    N_ ("deg/g"), OFF (understeer_gradient_road_deg_per_g), NONE, NONE, 1.0, 3,
     MMM_KPI_BETTER_NONE },
-  { "roll.understeer_steer", MMM_KPI_ZONE_ROLL, N_("Understeer gradient (steer input)"),
-    N_("deg/g"), OFF (understeer_gradient_steer_deg_per_g), NONE, NONE, 1.0, 2,
+  { "roll.understeer_steer", MMM_KPI_ZONE_ROLL, N_ ("Understeer gradient (steer input)"),
+    N_ ("deg/g"), OFF (understeer_gradient_steer_deg_per_g), NONE, NONE, 1.0, 2,
     MMM_KPI_BETTER_NONE },
 };
 
@@ -130,15 +139,11 @@ mmm_kpi_row_compare (const MmmKpiRow *row, double variant, double baseline)
     return 0;
   switch (row->better)
     {
-    case MMM_KPI_BETTER_HIGHER:
-      return variant > baseline ? 1 : -1;
-    case MMM_KPI_BETTER_LOWER:
-      return variant < baseline ? 1 : -1;
-    case MMM_KPI_BETTER_SMALLER_MAGNITUDE:
-      return fabs (variant) < fabs (baseline) ? 1 : -1;
+    case MMM_KPI_BETTER_HIGHER: return variant > baseline ? 1 : -1;
+    case MMM_KPI_BETTER_LOWER: return variant < baseline ? 1 : -1;
+    case MMM_KPI_BETTER_SMALLER_MAGNITUDE: return fabs (variant) < fabs (baseline) ? 1 : -1;
     case MMM_KPI_BETTER_NONE:
-    default:
-      return 0;
+    default: return 0;
     }
 }
 

@@ -9,7 +9,8 @@
 
 G_BEGIN_DECLS
 
-typedef enum {
+typedef enum
+{
   MMM_KPI_ZONE_ENTRY = 0,
   MMM_KPI_ZONE_LIMIT,
   MMM_KPI_ZONE_LIMIT_STATE,
@@ -20,24 +21,26 @@ typedef enum {
   MMM_KPI_ZONE_COUNT
 } MmmKpiZone;
 
-typedef enum {
-  MMM_KPI_BETTER_NONE = 0,  /* a property, not a merit: the delta is not coloured */
-  MMM_KPI_BETTER_HIGHER,    /* more grip, more control, more restoring moment */
-  MMM_KPI_BETTER_LOWER,     /* e.g. the stability index (more negative = more stable) */
+typedef enum
+{
+  MMM_KPI_BETTER_NONE = 0,          /* a property, not a merit: the delta is not coloured */
+  MMM_KPI_BETTER_HIGHER,            /* more grip, more control, more restoring moment */
+  MMM_KPI_BETTER_LOWER,             /* e.g. the stability index (more negative = more stable) */
   MMM_KPI_BETTER_SMALLER_MAGNITUDE, /* closer to zero: balance, roll gradient */
 } MmmKpiBetter;
 
-#define MMM_KPI_NO_OFFSET ((gsize) -1)
+#define MMM_KPI_NO_OFFSET ((gsize)-1)
 
-typedef struct {
-  const char *key;       /* stable id for tests and exports: "limit.grip" */
+typedef struct
+{
+  const char *key; /* stable id for tests and exports: "limit.grip" */
   MmmKpiZone zone;
-  const char *label;     /* untranslated (N_()), translated when shown */
-  const char *unit;      /* untranslated, shown after the value */
-  gsize offset;          /* MmmKpiValue in MmmKpis */
-  gsize cn_offset;       /* the same moment as C_N, or MMM_KPI_NO_OFFSET */
-  gsize edge_offset;     /* bool at_grid_edge of its MmmKpiLocation, or MMM_KPI_NO_OFFSET */
-  double scale;          /* shown = value * scale (rad/s to deg/s) */
+  const char *label; /* untranslated (N_()), translated when shown */
+  const char *unit;  /* untranslated, shown after the value */
+  gsize offset;      /* MmmKpiValue in MmmKpis */
+  gsize cn_offset;   /* the same moment as C_N, or MMM_KPI_NO_OFFSET */
+  gsize edge_offset; /* bool at_grid_edge of its MmmKpiLocation, or MMM_KPI_NO_OFFSET */
+  double scale;      /* shown = value * scale (rad/s to deg/s) */
   int digits;
   MmmKpiBetter better;
 } MmmKpiRow;

@@ -36,7 +36,8 @@ struct _MmmPlotArea
 
 G_DEFINE_FINAL_TYPE (MmmPlotArea, mmm_plot_area, GTK_TYPE_DRAWING_AREA)
 
-enum {
+enum
+{
   PROP_0,
   PROP_KIND,
   PROP_READOUT,
@@ -86,19 +87,19 @@ mmm_plot_area_set_results (MmmPlotArea *self, MmmResult *result, MmmResult *base
 
   g_set_object (&self->result, result);
   g_set_object (&self->baseline, baseline);
-  self->diagram = (MmmPlotDiagram) { 0 };
+  self->diagram = (MmmPlotDiagram){ 0 };
   self->diagram.runs = self->runs;
   /* runs[0] is the baseline, drawn first so the variant lies on top. */
   if (baseline != NULL)
     {
       self->runs[self->diagram.n_runs] = *mmm_result_get_plot_run (baseline);
-      self->runs[self->diagram.n_runs].name = _("Baseline");
+      self->runs[self->diagram.n_runs].name = _ ("Baseline");
       self->diagram.n_runs++;
     }
   if (result != NULL)
     {
       self->runs[self->diagram.n_runs] = *mmm_result_get_plot_run (result);
-      self->runs[self->diagram.n_runs].name = baseline != NULL ? _("Variant") : NULL;
+      self->runs[self->diagram.n_runs].name = baseline != NULL ? _ ("Variant") : NULL;
       self->diagram.n_runs++;
     }
   g_clear_pointer (&self->title, g_free);
@@ -110,19 +111,19 @@ mmm_plot_area_set_results (MmmPlotArea *self, MmmResult *result, MmmResult *base
       switch (self->kind)
         {
         case MMM_PLOT_KIND_MMD:
-          self->title = g_strdup_printf (_("Yaw moment diagram — %s"), name);
+          self->title = g_strdup_printf (_ ("Yaw moment diagram — %s"), name);
           break;
         case MMM_PLOT_KIND_SI:
-          self->title = g_strdup_printf (_("Stability index vs steady-state Ay — %s"), name);
+          self->title = g_strdup_printf (_ ("Stability index vs steady-state Ay — %s"), name);
           break;
         case MMM_PLOT_KIND_DELTA:
-          self->title = g_strdup_printf (_("Steer vs steady-state Ay — %s"), name);
+          self->title = g_strdup_printf (_ ("Steer vs steady-state Ay — %s"), name);
           break;
         case MMM_PLOT_KIND_BETA:
         case MMM_PLOT_KIND_CURVES:
         case MMM_PLOT_KIND_COUNT:
         default:
-          self->title = g_strdup_printf (_("Body slip vs steady-state Ay — %s"), name);
+          self->title = g_strdup_printf (_ ("Body slip vs steady-state Ay — %s"), name);
           break;
         }
       self->diagram.title = self->title;
@@ -167,8 +168,7 @@ mmm_plot_area_draw_layers (MmmPlotArea *self, cairo_t *cr, int width, int height
       mmm_plot_draw_mmd_data (&self->diagram, &self->view, &self->style, cr, width, height);
     }
   else
-    mmm_plot_draw_steady (self->kind, &self->diagram, &self->view, &self->style, cr, width,
-                          height);
+    mmm_plot_draw_steady (self->kind, &self->diagram, &self->view, &self->style, cr, width, height);
 }
 
 static gboolean
@@ -200,11 +200,11 @@ mmm_plot_area_draw (GtkWidget *widget, cairo_t *cr)
   cairo_paint (cr);
 
   if (self->kind == MMM_PLOT_KIND_MMD)
-    mmm_plot_draw_mmd_overlay (&self->diagram, &self->view, &self->style, &self->cursor, cr,
-                               width, height);
+    mmm_plot_draw_mmd_overlay (&self->diagram, &self->view, &self->style, &self->cursor, cr, width,
+                               height);
   else
-    mmm_plot_draw_crosshair (self->kind, &self->diagram, &self->view, &self->style,
-                             &self->cursor, cr, width, height);
+    mmm_plot_draw_crosshair (self->kind, &self->diagram, &self->view, &self->style, &self->cursor,
+                             cr, width, height);
   return GDK_EVENT_STOP;
 }
 
@@ -218,19 +218,12 @@ mmm_plot_area_scroll_event (GtkWidget *widget, GdkEventScroll *event)
 
   switch (event->direction)
     {
-    case GDK_SCROLL_UP:
-      factor = MMM_PLOT_AREA_ZOOM_STEP;
-      break;
-    case GDK_SCROLL_DOWN:
-      factor = 1.0 / MMM_PLOT_AREA_ZOOM_STEP;
-      break;
-    case GDK_SCROLL_SMOOTH:
-      factor = pow (MMM_PLOT_AREA_ZOOM_STEP, -event->delta_y);
-      break;
+    case GDK_SCROLL_UP: factor = MMM_PLOT_AREA_ZOOM_STEP; break;
+    case GDK_SCROLL_DOWN: factor = 1.0 / MMM_PLOT_AREA_ZOOM_STEP; break;
+    case GDK_SCROLL_SMOOTH: factor = pow (MMM_PLOT_AREA_ZOOM_STEP, -event->delta_y); break;
     case GDK_SCROLL_LEFT:
     case GDK_SCROLL_RIGHT:
-    default:
-      return GDK_EVENT_PROPAGATE;
+    default: return GDK_EVENT_PROPAGATE;
     }
   /* The view keeps its own area; zoom in the laid-out copy and take its window. */
   mmm_plot_view_zoom (&laid, event->x, event->y, factor, factor);
@@ -288,8 +281,8 @@ mmm_plot_area_update_readout (MmmPlotArea *self, const MmmPlotView *laid, double
           return;
         }
       g_autofree char *text = g_strdup_printf (
-          _("δ %.2f°   β %.2f°   Ay %.3f g   N %.1f N·m   %s"), p->delta_deg, p->beta_deg,
-          p->ay_g, p->n_nm, p->converged ? _("converged") : _("not converged"));
+          _ ("δ %.2f°   β %.2f°   Ay %.3f g   N %.1f N·m   %s"), p->delta_deg, p->beta_deg, p->ay_g,
+          p->n_nm, p->converged ? _ ("converged") : _ ("not converged"));
       mmm_plot_area_set_readout (self, text);
       return;
     }
@@ -310,12 +303,11 @@ mmm_plot_area_update_readout (MmmPlotArea *self, const MmmPlotView *laid, double
       mmm_plot_area_set_readout (self, "");
       return;
     }
-  g_autofree char *si = best->si_available ? g_strdup_printf ("%.4f", best->stability_index_per_g)
-                                           : g_strdup ("—");
-  g_autofree char *text = g_strdup_printf (_("δ %.2f°   β %.2f°   Ay %.3f g   SI %s   %s"),
-                                           best->delta_deg, best->beta_deg, best->ay_g, si,
-                                           best->point.converged ? _("converged")
-                                                                 : _("not converged"));
+  g_autofree char *si
+      = best->si_available ? g_strdup_printf ("%.4f", best->stability_index_per_g) : g_strdup ("—");
+  g_autofree char *text = g_strdup_printf (
+      _ ("δ %.2f°   β %.2f°   Ay %.3f g   SI %s   %s"), best->delta_deg, best->beta_deg, best->ay_g,
+      si, best->point.converged ? _ ("converged") : _ ("not converged"));
   mmm_plot_area_set_readout (self, text);
 }
 
@@ -396,30 +388,21 @@ mmm_plot_area_get_property (GObject *object, guint prop_id, GValue *value, GPara
 
   switch (prop_id)
     {
-    case PROP_KIND:
-      g_value_set_int (value, (int) self->kind);
-      break;
-    case PROP_READOUT:
-      g_value_set_string (value, mmm_plot_area_get_readout (self));
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_KIND: g_value_set_int (value, (int)self->kind); break;
+    case PROP_READOUT: g_value_set_string (value, mmm_plot_area_get_readout (self)); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
 static void
-mmm_plot_area_set_property (GObject *object, guint prop_id, const GValue *value,
-                            GParamSpec *pspec)
+mmm_plot_area_set_property (GObject *object, guint prop_id, const GValue *value, GParamSpec *pspec)
 {
   MmmPlotArea *self = MMM_PLOT_AREA (object);
 
   switch (prop_id)
     {
-    case PROP_KIND:
-      self->kind = (MmmPlotKind) g_value_get_int (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_KIND: self->kind = (MmmPlotKind)g_value_get_int (value); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -461,12 +444,12 @@ mmm_plot_area_class_init (MmmPlotAreaClass *klass)
   widget_class->leave_notify_event = mmm_plot_area_leave_notify_event;
 
   /* An MmmPlotKind (the plot library is GLib-free: no registered enum). */
-  mmm_plot_area_props[PROP_KIND] =
-      g_param_spec_int ("kind", NULL, NULL, 0, MMM_PLOT_KIND_COUNT - 1, MMM_PLOT_KIND_MMD,
-                        G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
-  mmm_plot_area_props[PROP_READOUT] =
-      g_param_spec_string ("readout", NULL, NULL, "",
-                           G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  mmm_plot_area_props[PROP_KIND]
+      = g_param_spec_int ("kind", NULL, NULL, 0, MMM_PLOT_KIND_COUNT - 1, MMM_PLOT_KIND_MMD,
+                          G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
+  mmm_plot_area_props[PROP_READOUT]
+      = g_param_spec_string ("readout", NULL, NULL, "",
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, mmm_plot_area_props);
 }
 
@@ -487,5 +470,5 @@ mmm_plot_area_init (MmmPlotArea *self)
 GtkWidget *
 mmm_plot_area_new (MmmPlotKind kind)
 {
-  return g_object_new (MMM_TYPE_PLOT_AREA, "kind", (int) kind, NULL);
+  return g_object_new (MMM_TYPE_PLOT_AREA, "kind", (int)kind, NULL);
 }

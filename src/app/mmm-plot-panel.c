@@ -41,7 +41,7 @@ MmmPlotArea *
 mmm_plot_panel_get_area (MmmPlotPanel *self, MmmPlotKind kind)
 {
   g_return_val_if_fail (MMM_IS_PLOT_PANEL (self), NULL);
-  g_return_val_if_fail ((int) kind < MMM_PLOT_PANEL_N_PAGES, NULL);
+  g_return_val_if_fail ((int)kind < MMM_PLOT_PANEL_N_PAGES, NULL);
   return self->areas[kind];
 }
 
@@ -49,7 +49,7 @@ void
 mmm_plot_panel_set_page (MmmPlotPanel *self, MmmPlotKind kind)
 {
   g_return_if_fail (MMM_IS_PLOT_PANEL (self));
-  gtk_notebook_set_current_page (self->notebook, (int) kind);
+  gtk_notebook_set_current_page (self->notebook, (int)kind);
 }
 
 static void
@@ -58,7 +58,7 @@ mmm_plot_panel_readout_cb (MmmPlotArea *area, GParamSpec *pspec, MmmPlotPanel *s
   const char *text = mmm_plot_area_get_readout (area);
 
   gtk_label_set_text (self->readout_label,
-                      text[0] != '\0' ? text : _("Hover over the plot to read the nearest point"));
+                      text[0] != '\0' ? text : _ ("Hover over the plot to read the nearest point"));
 }
 
 static void
@@ -71,7 +71,7 @@ static void
 mmm_plot_panel_switch_page_cb (GtkNotebook *notebook, GtkWidget *page, guint page_num,
                                MmmPlotPanel *self)
 {
-  gtk_label_set_text (self->readout_label, _("Hover over the plot to read the nearest point"));
+  gtk_label_set_text (self->readout_label, _ ("Hover over the plot to read the nearest point"));
 }
 
 static void
@@ -95,10 +95,13 @@ mmm_plot_panel_init (MmmPlotPanel *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
 
-  GtkBox *boxes[MMM_PLOT_PANEL_N_PAGES] = { self->mmd_box, self->si_box, self->delta_box,
-                                            self->beta_box };
+  GtkBox *boxes[MMM_PLOT_PANEL_N_PAGES]
+      = { self->mmd_box, self->si_box, self->delta_box, self->beta_box };
   static const MmmPlotKind kinds[MMM_PLOT_PANEL_N_PAGES] = {
-    MMM_PLOT_KIND_MMD, MMM_PLOT_KIND_SI, MMM_PLOT_KIND_DELTA, MMM_PLOT_KIND_BETA,
+    MMM_PLOT_KIND_MMD,
+    MMM_PLOT_KIND_SI,
+    MMM_PLOT_KIND_DELTA,
+    MMM_PLOT_KIND_BETA,
   };
   for (int i = 0; i < MMM_PLOT_PANEL_N_PAGES; i++)
     {

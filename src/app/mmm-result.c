@@ -48,22 +48,21 @@ mmm_result_label_markers (MmmResult *self)
 {
   const MmmKpis *kpis = &self->run.kpis;
 
-  g_strlcpy (self->labels[MMM_PLOT_KPI_ORIGIN], _("Origin"), sizeof self->labels[0]);
-  g_snprintf (self->labels[MMM_PLOT_KPI_LIMIT], sizeof self->labels[0], _("Limit %.2f g"),
+  g_strlcpy (self->labels[MMM_PLOT_KPI_ORIGIN], _ ("Origin"), sizeof self->labels[0]);
+  g_snprintf (self->labels[MMM_PLOT_KPI_LIMIT], sizeof self->labels[0], _ ("Limit %.2f g"),
               kpis->limit.ay_g.value);
   g_snprintf (self->labels[MMM_PLOT_KPI_MAX_STEADY], sizeof self->labels[0],
-              _("Max steady state %.2f g"), kpis->steady.ay_g.value);
-  g_snprintf (self->labels[MMM_PLOT_KPI_MAX_N], sizeof self->labels[0], _("Max N %.0f N·m"),
+              _ ("Max steady state %.2f g"), kpis->steady.ay_g.value);
+  g_snprintf (self->labels[MMM_PLOT_KPI_MAX_N], sizeof self->labels[0], _ ("Max N %.0f N·m"),
               kpis->yaw_max.n_nm.value);
-  g_snprintf (self->labels[MMM_PLOT_KPI_MIN_N], sizeof self->labels[0], _("Min N %.0f N·m"),
+  g_snprintf (self->labels[MMM_PLOT_KPI_MIN_N], sizeof self->labels[0], _ ("Min N %.0f N·m"),
               kpis->yaw_min.n_nm.value);
   for (int m = 0; m < MMM_PLOT_KPI_COUNT; m++)
     self->plot.markers[m].label = self->labels[m];
 }
 
 MmmResult *
-mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed_s,
-                GError **error)
+mmm_result_new (MmmRunResult *run, const MmmSidecarKpis *sidecar, double elapsed_s, GError **error)
 {
   g_autoptr (MmmResult) self = g_object_new (MMM_TYPE_RESULT, NULL);
   MmmError core_error = { 0 };
@@ -168,18 +167,18 @@ int
 mmm_result_count_failed (MmmResult *self)
 {
   g_return_val_if_fail (MMM_IS_RESULT (self), 0);
-  return (int) ((long) self->run.grid->n_delta * self->run.grid->n_beta
-                - mmm_run_result_valid_points (&self->run));
+  return (int)((long)self->run.grid->n_delta * self->run.grid->n_beta
+               - mmm_run_result_valid_points (&self->run));
 }
 
 static const char *
 mmm_result_point_problem (const MmmPoint *point)
 {
   if (point->flags & MMM_POINT_ROLLOVER)
-    return _("rollover");
+    return _ ("rollover");
   if (point->flags & MMM_POINT_WHEEL_BACKWARDS)
-    return _("a wheel rolls backwards");
-  return _("not converged");
+    return _ ("a wheel rolls backwards");
+  return _ ("not converged");
 }
 
 char *
@@ -189,7 +188,7 @@ mmm_result_dup_failed_summary (MmmResult *self, int max_lines)
   int shown = 0, total = 0;
 
   g_return_val_if_fail (MMM_IS_RESULT (self), NULL);
-  for (long i = 0; i < (long) self->run.grid->n_delta * self->run.grid->n_beta; i++)
+  for (long i = 0; i < (long)self->run.grid->n_delta * self->run.grid->n_beta; i++)
     {
       const MmmPoint *point = &self->run.grid->points[i];
       if (mmm_point_is_valid (point))
@@ -200,30 +199,28 @@ mmm_result_dup_failed_summary (MmmResult *self, int max_lines)
       if (text->len > 0)
         g_string_append_c (text, '\n');
       /* TRANSLATORS: one failed grid point, e.g. "δ 40°, β −6.0°: not converged" */
-      g_string_append_printf (text, _("δ %.1f°, β %.1f°: %s"), point->delta_deg, point->beta_deg,
+      g_string_append_printf (text, _ ("δ %.1f°, β %.1f°: %s"), point->delta_deg, point->beta_deg,
                               mmm_result_point_problem (point));
       shown++;
     }
   if (total > shown)
     {
       g_string_append_c (text, '\n');
-      g_string_append_printf (text,
-                              g_dngettext (GETTEXT_PACKAGE, "… and %d more", "… and %d more",
-                                           total - shown),
-                              total - shown);
+      g_string_append_printf (
+          text, g_dngettext (GETTEXT_PACKAGE, "… and %d more", "… and %d more", total - shown),
+          total - shown);
     }
   return g_string_free (g_steal_pointer (&text), FALSE);
 }
 
 const MmmPoint *
-mmm_result_find_nearest (MmmResult *self, double ay_g, double n_nm, double ay_scale,
-                         double n_scale)
+mmm_result_find_nearest (MmmResult *self, double ay_g, double n_nm, double ay_scale, double n_scale)
 {
   const MmmPoint *best = NULL;
   double best_d2 = INFINITY;
 
   g_return_val_if_fail (MMM_IS_RESULT (self), NULL);
-  for (long i = 0; i < (long) self->run.grid->n_delta * self->run.grid->n_beta; i++)
+  for (long i = 0; i < (long)self->run.grid->n_delta * self->run.grid->n_beta; i++)
     {
       const MmmPoint *point = &self->run.grid->points[i];
       double dx = (point->ay_g - ay_g) * ay_scale;

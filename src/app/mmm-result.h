@@ -55,7 +55,7 @@ char *mmm_result_dup_failed_summary (MmmResult *self, int max_lines);
 
 /* The point of the grid nearest to (ay_g, n_nm) in the scaled plot space,
  * for hover read-outs; NULL when the grid is empty. */
-const MmmPoint *mmm_result_find_nearest (MmmResult *self, double ay_g, double n_nm,
-                                         double ay_scale, double n_scale);
+const MmmPoint *mmm_result_find_nearest (MmmResult *self, double ay_g, double n_nm, double ay_scale,
+                                         double n_scale);
 
 G_END_DECLS

@@ -13,7 +13,8 @@
 
 /* Shared by the worker and the progress messages it posts; reference
  * counted because a message may still be queued when the task is gone. */
-typedef struct {
+typedef struct
+{
   GMainContext *context;
   GCancellable *cancellable;
   MmmRunJobProgressFunc func;
@@ -32,7 +33,8 @@ mmm_run_job_reporter_clear (gpointer data)
   g_main_context_unref (reporter->context);
 }
 
-typedef struct {
+typedef struct
+{
   MmmSetup setup;
   MmmRunJobReporter *reporter;
   gint64 last_report_us;
@@ -49,7 +51,8 @@ mmm_run_job_data_free (gpointer data)
   g_free (job);
 }
 
-typedef struct {
+typedef struct
+{
   MmmRunJobReporter *reporter;
   double fraction;
 } MmmRunJobMessage;
@@ -104,7 +107,7 @@ mmm_run_job_fail (GTask *task, MmmStatus status, const MmmError *core_error)
     {
       if (status == MMM_ERROR_CANCELLED)
         g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_CANCELLED, "%s",
-                                 _("The run was cancelled"));
+                                 _ ("The run was cancelled"));
       return FALSE;
     }
   GError *error = NULL;
@@ -115,8 +118,8 @@ mmm_run_job_fail (GTask *task, MmmStatus status, const MmmError *core_error)
 
 /* The shared pipeline's progress, on the worker thread. */
 static bool
-mmm_run_job_pipeline_progress_cb (MmmRunStage stage, double stage_fraction,
-                                  double total_fraction, void *user_data)
+mmm_run_job_pipeline_progress_cb (MmmRunStage stage, double stage_fraction, double total_fraction,
+                                  void *user_data)
 {
   return mmm_run_job_progress_cb (total_fraction, user_data);
 }
@@ -128,7 +131,7 @@ mmm_run_job_solve_grid (const MmmSolver *solver, const MmmSimulation *sim,
                         const MmmRunOptions *options, MmmGrid **grid, MmmError *error,
                         void *user_data)
 {
-  return mmm_cli_parallel_grid_run (solver, sim, options, (int) g_get_num_processors (), grid,
+  return mmm_cli_parallel_grid_run (solver, sim, options, (int)g_get_num_processors (), grid,
                                     error);
 }
 
@@ -172,7 +175,7 @@ mmm_run_job_thread (GTask *task, gpointer source_object, gpointer task_data,
         }
     }
 
-  double elapsed = (g_get_monotonic_time () - job->start_us) / (double) G_USEC_PER_SEC;
+  double elapsed = (g_get_monotonic_time () - job->start_us) / (double)G_USEC_PER_SEC;
   GError *error = NULL;
   MmmResult *result = mmm_result_new (&run, sidecar, elapsed, &error);
   if (result == NULL)
@@ -195,8 +198,8 @@ mmm_run_job_start_async (const MmmSetup *setup, GCancellable *cancellable,
   g_task_set_source_tag (task, mmm_run_job_start_async);
   job->reporter = g_atomic_rc_box_new0 (MmmRunJobReporter);
   job->reporter->context = g_main_context_ref_thread_default ();
-  job->reporter->cancellable = cancellable != NULL ? g_object_ref (cancellable)
-                                                   : g_cancellable_new ();
+  job->reporter->cancellable
+      = cancellable != NULL ? g_object_ref (cancellable) : g_cancellable_new ();
   job->reporter->func = progress;
   job->reporter->data = progress_data;
   job->reporter->destroy = progress_destroy;
@@ -205,7 +208,7 @@ mmm_run_job_start_async (const MmmSetup *setup, GCancellable *cancellable,
   if (mmm_setup_copy (&job->setup, setup) != MMM_OK)
     {
       mmm_run_job_data_free (job);
-      g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_FAILED, "%s", _("Out of memory"));
+      g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_FAILED, "%s", _ ("Out of memory"));
       return;
     }
   g_task_set_task_data (task, job, mmm_run_job_data_free);

@@ -14,13 +14,15 @@ struct _MmmRunner
 
 G_DEFINE_FINAL_TYPE (MmmRunner, mmm_runner, G_TYPE_OBJECT)
 
-enum {
+enum
+{
   PROP_0,
   PROP_RUNNING,
   N_PROPS
 };
 
-enum {
+enum
+{
   SIGNAL_STARTED,
   SIGNAL_PROGRESS,
   SIGNAL_FINISHED,
@@ -50,13 +52,14 @@ static void
 mmm_runner_progress_cb (double fraction, gpointer user_data)
 {
   MmmRunner *self = MMM_RUNNER (user_data);
-  double elapsed = (g_get_monotonic_time () - self->start_us) / (double) G_USEC_PER_SEC;
+  double elapsed = (g_get_monotonic_time () - self->start_us) / (double)G_USEC_PER_SEC;
 
   g_signal_emit (self, mmm_runner_signals[SIGNAL_PROGRESS], 0, fraction, elapsed);
 }
 
-typedef struct {
-  MmmRunner *runner;      /* weak: the window may close while a run is in flight */
+typedef struct
+{
+  MmmRunner *runner; /* weak: the window may close while a run is in flight */
   GCancellable *cancellable;
 } MmmRunnerCall;
 
@@ -70,7 +73,7 @@ mmm_runner_job_done_cb (GObject *source, GAsyncResult *async_result, gpointer us
   MmmRunner *self = call->runner;
 
   if (self != NULL)
-    g_object_remove_weak_pointer (G_OBJECT (self), (gpointer *) &call->runner);
+    g_object_remove_weak_pointer (G_OBJECT (self), (gpointer *)&call->runner);
   g_free (call);
   /* A superseded run (its cancellable is no longer the current one) says nothing. */
   if (self == NULL || self->cancellable != cancellable)
@@ -105,7 +108,7 @@ mmm_runner_run_now (MmmRunner *self)
   MmmRunnerCall *call = g_new0 (MmmRunnerCall, 1);
   call->runner = self;
   call->cancellable = g_object_ref (self->cancellable);
-  g_object_add_weak_pointer (G_OBJECT (self), (gpointer *) &call->runner);
+  g_object_add_weak_pointer (G_OBJECT (self), (gpointer *)&call->runner);
   g_signal_emit (self, mmm_runner_signals[SIGNAL_STARTED], 0);
   mmm_run_job_start_async (mmm_document_get_setup (self->document), self->cancellable,
                            mmm_runner_progress_cb, self, NULL, mmm_runner_job_done_cb, call);
@@ -172,11 +175,8 @@ mmm_runner_get_property (GObject *object, guint prop_id, GValue *value, GParamSp
 
   switch (prop_id)
     {
-    case PROP_RUNNING:
-      g_value_set_boolean (value, mmm_runner_get_running (self));
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_RUNNING: g_value_set_boolean (value, mmm_runner_get_running (self)); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -188,27 +188,26 @@ mmm_runner_class_init (MmmRunnerClass *klass)
   object_class->dispose = mmm_runner_dispose;
   object_class->get_property = mmm_runner_get_property;
 
-  mmm_runner_props[PROP_RUNNING] =
-      g_param_spec_boolean ("running", NULL, NULL, FALSE,
-                            G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  mmm_runner_props[PROP_RUNNING]
+      = g_param_spec_boolean ("running", NULL, NULL, FALSE,
+                              G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, mmm_runner_props);
 
-  mmm_runner_signals[SIGNAL_STARTED] =
-      g_signal_new ("started", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                    G_TYPE_NONE, 0);
+  mmm_runner_signals[SIGNAL_STARTED] = g_signal_new (
+      "started", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
   /* fraction in [0, 1], elapsed seconds */
-  mmm_runner_signals[SIGNAL_PROGRESS] =
-      g_signal_new ("progress", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                    G_TYPE_NONE, 2, G_TYPE_DOUBLE, G_TYPE_DOUBLE);
-  mmm_runner_signals[SIGNAL_FINISHED] =
-      g_signal_new ("finished", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                    G_TYPE_NONE, 1, MMM_TYPE_RESULT);
-  mmm_runner_signals[SIGNAL_FAILED] =
-      g_signal_new ("failed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                    G_TYPE_NONE, 1, G_TYPE_ERROR);
-  mmm_runner_signals[SIGNAL_CANCELLED] =
-      g_signal_new ("cancelled", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                    G_TYPE_NONE, 0);
+  mmm_runner_signals[SIGNAL_PROGRESS]
+      = g_signal_new ("progress", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                      G_TYPE_NONE, 2, G_TYPE_DOUBLE, G_TYPE_DOUBLE);
+  mmm_runner_signals[SIGNAL_FINISHED]
+      = g_signal_new ("finished", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                      G_TYPE_NONE, 1, MMM_TYPE_RESULT);
+  mmm_runner_signals[SIGNAL_FAILED]
+      = g_signal_new ("failed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                      G_TYPE_NONE, 1, G_TYPE_ERROR);
+  mmm_runner_signals[SIGNAL_CANCELLED]
+      = g_signal_new ("cancelled", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL,
+                      NULL, G_TYPE_NONE, 0);
 }
 
 static void

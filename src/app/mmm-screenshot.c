@@ -22,7 +22,7 @@ mmm_screenshot_save (GtkWidget *window, const char *path, GError **error)
   cairo_surface_destroy (surface);
   if (status != CAIRO_STATUS_SUCCESS)
     {
-      g_set_error (error, G_IO_ERROR, G_IO_ERROR_FAILED, _("Could not write %s: %s"), path,
+      g_set_error (error, G_IO_ERROR, G_IO_ERROR_FAILED, _ ("Could not write %s: %s"), path,
                    cairo_status_to_string (status));
       return FALSE;
     }

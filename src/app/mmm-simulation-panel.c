@@ -29,7 +29,8 @@ struct _MmmSimulationPanel
 
 G_DEFINE_FINAL_TYPE (MmmSimulationPanel, mmm_simulation_panel, GTK_TYPE_BOX)
 
-enum {
+enum
+{
   PROP_0,
   PROP_DOCUMENT,
   N_PROPS
@@ -37,13 +38,14 @@ enum {
 
 static GParamSpec *mmm_simulation_panel_props[N_PROPS];
 
-#define SPIN(widget, member, type, unit, key)                                           \
+#define SPIN(widget, member, type, unit, key)                                                      \
   MMM_FIELD_SPIN (MmmSimulationPanel, MmmSetup, widget, simulation.member, type, unit, key)
 
 static const MmmFieldSpec mmm_simulation_panel_fields[] = {
   SPIN (speed_spin, speed_mps, MMM_FIELD_DOUBLE, MMM_UNIT_KMH_FROM_MPS, "simulation.speed_kph"),
   SPIN (delta_min_spin, delta_min_deg, MMM_FIELD_DOUBLE, MMM_UNIT_SI, "simulation.delta_deg.min"),
-  SPIN (delta_step_spin, delta_step_deg, MMM_FIELD_DOUBLE, MMM_UNIT_SI, "simulation.delta_deg.step"),
+  SPIN (delta_step_spin, delta_step_deg, MMM_FIELD_DOUBLE, MMM_UNIT_SI,
+        "simulation.delta_deg.step"),
   SPIN (delta_max_spin, delta_max_deg, MMM_FIELD_DOUBLE, MMM_UNIT_SI, "simulation.delta_deg.max"),
   SPIN (beta_min_spin, beta_min_deg, MMM_FIELD_DOUBLE, MMM_UNIT_SI, "simulation.beta_deg.min"),
   SPIN (beta_step_spin, beta_step_deg, MMM_FIELD_DOUBLE, MMM_UNIT_SI, "simulation.beta_deg.step"),
@@ -61,7 +63,7 @@ mmm_simulation_panel_count_nodes (double min, double step, double max)
 {
   if (step <= 0.0 || max < min)
     return 0;
-  return (int) floor ((max - min) / step + 1e-9) + 1;
+  return (int)floor ((max - min) / step + 1e-9) + 1;
 }
 
 static void
@@ -70,11 +72,11 @@ mmm_simulation_panel_update_points (MmmSimulationPanel *self)
   const MmmSimulation *sim = &mmm_document_get_setup (self->document)->simulation;
   int n_delta = mmm_simulation_panel_count_nodes (sim->delta_min_deg, sim->delta_step_deg,
                                                   sim->delta_max_deg);
-  int n_beta = mmm_simulation_panel_count_nodes (sim->beta_min_deg, sim->beta_step_deg,
-                                                 sim->beta_max_deg);
+  int n_beta
+      = mmm_simulation_panel_count_nodes (sim->beta_min_deg, sim->beta_step_deg, sim->beta_max_deg);
   /* TRANSLATORS: the grid size, e.g. "33 × 25 = 825 points" */
-  g_autofree char *text = g_strdup_printf (_("%d × %d = %d points"), n_delta, n_beta,
-                                           n_delta * n_beta);
+  g_autofree char *text
+      = g_strdup_printf (_ ("%d × %d = %d points"), n_delta, n_beta, n_delta * n_beta);
   gtk_label_set_text (self->points_label, text);
 }
 
@@ -118,11 +120,10 @@ mmm_simulation_panel_tolerance_changed_cb (GtkEntry *entry, MmmSimulationPanel *
   value = g_strtod (text, &end);
   while (end != NULL && g_ascii_isspace (*end))
     end++;
-  self->tolerance_valid = end != text && end != NULL && *end == '\0' && value > 0.0
-                          && value < 1.0;
+  self->tolerance_valid = end != text && end != NULL && *end == '\0' && value > 0.0 && value < 1.0;
   mmm_field_set_widget_invalid (
       GTK_WIDGET (entry),
-      self->tolerance_valid ? NULL : _("Enter a tolerance between 0 and 1 m/s², e.g. 1e-6"));
+      self->tolerance_valid ? NULL : _ ("Enter a tolerance between 0 and 1 m/s², e.g. 1e-6"));
   if (!self->tolerance_valid)
     {
       /* Still a change: the window re-validates and blocks the run. */
@@ -138,8 +139,8 @@ mmm_simulation_panel_tyre_limits_toggled_cb (GtkToggleButton *button, MmmSimulat
 {
   if (self->loading)
     return;
-  mmm_document_edit (self->document)->simulation.use_tyre_limits =
-      gtk_toggle_button_get_active (button);
+  mmm_document_edit (self->document)->simulation.use_tyre_limits
+      = gtk_toggle_button_get_active (button);
   mmm_document_changed (self->document);
 }
 
@@ -191,26 +192,22 @@ mmm_simulation_panel_constructed (GObject *object)
 
   G_OBJECT_CLASS (mmm_simulation_panel_parent_class)->constructed (object);
   g_return_if_fail (MMM_IS_DOCUMENT (self->document));
-  mmm_field_connect (self, mmm_simulation_panel_fields,
-                     G_N_ELEMENTS (mmm_simulation_panel_fields), self->document);
+  mmm_field_connect (self, mmm_simulation_panel_fields, G_N_ELEMENTS (mmm_simulation_panel_fields),
+                     self->document);
   g_signal_connect (self->document, "changed",
                     G_CALLBACK (mmm_simulation_panel_document_changed_cb), self);
   mmm_simulation_panel_load (self);
 }
 
 static void
-mmm_simulation_panel_get_property (GObject *object, guint prop_id, GValue *value,
-                                   GParamSpec *pspec)
+mmm_simulation_panel_get_property (GObject *object, guint prop_id, GValue *value, GParamSpec *pspec)
 {
   MmmSimulationPanel *self = MMM_SIMULATION_PANEL (object);
 
   switch (prop_id)
     {
-    case PROP_DOCUMENT:
-      g_value_set_object (value, self->document);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_DOCUMENT: g_value_set_object (value, self->document); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -222,11 +219,8 @@ mmm_simulation_panel_set_property (GObject *object, guint prop_id, const GValue 
 
   switch (prop_id)
     {
-    case PROP_DOCUMENT:
-      self->document = g_value_dup_object (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_DOCUMENT: self->document = g_value_dup_object (value); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -241,13 +235,12 @@ mmm_simulation_panel_class_init (MmmSimulationPanelClass *klass)
   object_class->get_property = mmm_simulation_panel_get_property;
   object_class->set_property = mmm_simulation_panel_set_property;
 
-  mmm_simulation_panel_props[PROP_DOCUMENT] =
-      g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
-                           G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
+  mmm_simulation_panel_props[PROP_DOCUMENT]
+      = g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
+                             G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, mmm_simulation_panel_props);
 
-  gtk_widget_class_set_template_from_resource (widget_class,
-                                               "/org/mmm/Mmm/ui/simulation-panel.ui");
+  gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/simulation-panel.ui");
   gtk_widget_class_bind_template_child (widget_class, MmmSimulationPanel, speed_spin);
   gtk_widget_class_bind_template_child (widget_class, MmmSimulationPanel, delta_min_spin);
   gtk_widget_class_bind_template_child (widget_class, MmmSimulationPanel, delta_step_spin);

@@ -20,7 +20,7 @@ static void
 mmm_status_panel_set_elapsed (MmmStatusPanel *self, double elapsed_s)
 {
   /* TRANSLATORS: elapsed time of a run in seconds, e.g. "1.25 s" */
-  g_autofree char *text = g_strdup_printf (_("%.2f s"), elapsed_s);
+  g_autofree char *text = g_strdup_printf (_ ("%.2f s"), elapsed_s);
   gtk_label_set_text (self->elapsed_label, text);
 }
 
@@ -54,11 +54,11 @@ mmm_status_panel_show_progress (MmmStatusPanel *self, double fraction, int total
                                 double elapsed_s)
 {
   g_return_if_fail (MMM_IS_STATUS_PANEL (self));
-  int done = (int) (CLAMP (fraction, 0.0, 1.0) * total_points + 0.5);
+  int done = (int)(CLAMP (fraction, 0.0, 1.0) * total_points + 0.5);
   /* TRANSLATORS: grid points solved so far of the total, e.g. "412 / 825 points" */
-  g_autofree char *points = g_strdup_printf (_("%d / %d points"), done, total_points);
+  g_autofree char *points = g_strdup_printf (_ ("%d / %d points"), done, total_points);
 
-  gtk_label_set_text (self->state_label, _("Solving…"));
+  gtk_label_set_text (self->state_label, _ ("Solving…"));
   gtk_progress_bar_set_fraction (self->progress_bar, CLAMP (fraction, 0.0, 1.0));
   gtk_label_set_text (self->points_label, points);
   mmm_status_panel_set_elapsed (self, elapsed_s);
@@ -70,20 +70,20 @@ mmm_status_panel_show_finished (MmmStatusPanel *self, int total_points, int n_fa
                                 double elapsed_s, const char *detail)
 {
   g_return_if_fail (MMM_IS_STATUS_PANEL (self));
-  g_autofree char *points = g_strdup_printf (_("%d / %d points"), total_points, total_points);
+  g_autofree char *points = g_strdup_printf (_ ("%d / %d points"), total_points, total_points);
 
-  gtk_label_set_text (self->state_label, _("Done"));
+  gtk_label_set_text (self->state_label, _ ("Done"));
   gtk_progress_bar_set_fraction (self->progress_bar, 1.0);
   gtk_label_set_text (self->points_label, points);
   mmm_status_panel_set_elapsed (self, elapsed_s);
   if (n_failed == 0)
-    mmm_status_panel_set_failed (self, _("All points converged"), NULL, FALSE);
+    mmm_status_panel_set_failed (self, _ ("All points converged"), NULL, FALSE);
   else
     {
-      g_autofree char *text = g_strdup_printf (
-          g_dngettext (GETTEXT_PACKAGE, "%d point not converged or invalid",
-                       "%d points not converged or invalid", n_failed),
-          n_failed);
+      g_autofree char *text
+          = g_strdup_printf (g_dngettext (GETTEXT_PACKAGE, "%d point not converged or invalid",
+                                          "%d points not converged or invalid", n_failed),
+                             n_failed);
       mmm_status_panel_set_failed (self, text, detail, TRUE);
     }
 }

@@ -132,7 +132,8 @@ mmm_study_result_variant_setup (MmmStudyResult *self, int v, MmmSetup *setup, GE
 
 /* Shared by the worker and the progress messages it posts: reference
  * counted, since a message may still be queued when the task is gone. */
-typedef struct {
+typedef struct
+{
   GMainContext *context;
   GCancellable *cancellable;
   MmmStudyJobProgressFunc func;
@@ -148,7 +149,8 @@ mmm_study_job_reporter_clear (gpointer data)
   g_main_context_unref (reporter->context);
 }
 
-typedef struct {
+typedef struct
+{
   MmmStudyResult *result;
   MmmStudyJobReporter *reporter;
   gint64 last_report_us;
@@ -164,7 +166,8 @@ mmm_study_job_data_free (gpointer data)
   g_free (job);
 }
 
-typedef struct {
+typedef struct
+{
   MmmStudyJobReporter *reporter;
   int done, total;
 } MmmStudyJobMessage;
@@ -222,7 +225,7 @@ mmm_study_job_solve_grid (const MmmSolver *solver, const MmmSimulation *sim,
                           const MmmRunOptions *options, MmmGrid **grid, MmmError *error,
                           void *user_data)
 {
-  return mmm_cli_parallel_grid_run (solver, sim, options, (int) g_get_num_processors (), grid,
+  return mmm_cli_parallel_grid_run (solver, sim, options, (int)g_get_num_processors (), grid,
                                     error);
 }
 
@@ -242,8 +245,8 @@ mmm_study_job_run_variant (MmmStudyResult *result, int v, GCancellable *cancella
   request.progress = mmm_study_job_stop_cb;
   request.progress_data = cancellable;
   request.solve_grid = mmm_study_job_solve_grid;
-  MmmStatus status = mmm_study_variant_setup (&result->study, &result->study.sweeps[0], v,
-                                              &setup, &error);
+  MmmStatus status
+      = mmm_study_variant_setup (&result->study, &result->study.sweeps[0], v, &setup, &error);
   if (status == MMM_OK)
     {
       status = mmm_run_setup (&setup, &request, &run, &error);
@@ -283,7 +286,7 @@ mmm_study_job_thread (GTask *task, gpointer source_object, gpointer task_data,
   if (g_cancellable_is_cancelled (cancellable))
     {
       g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_CANCELLED, "%s",
-                               _("The study was cancelled"));
+                               _ ("The study was cancelled"));
       return;
     }
   g_task_return_pointer (task, g_steal_pointer (&job->result), g_object_unref);
@@ -313,8 +316,8 @@ mmm_study_job_start_async (MmmStudy *study, GCancellable *cancellable,
   job->result = result;
   job->reporter = g_atomic_rc_box_new0 (MmmStudyJobReporter);
   job->reporter->context = g_main_context_ref_thread_default ();
-  job->reporter->cancellable = cancellable != NULL ? g_object_ref (cancellable)
-                                                   : g_cancellable_new ();
+  job->reporter->cancellable
+      = cancellable != NULL ? g_object_ref (cancellable) : g_cancellable_new ();
   job->reporter->func = progress;
   job->reporter->data = progress_data;
   g_task_set_task_data (task, job, mmm_study_job_data_free);

@@ -9,18 +9,20 @@
 
 G_BEGIN_DECLS
 
-typedef struct {
+typedef struct
+{
   const char *path;  /* "derived.roll_stiffness_front_share_pct" */
   const char *label; /* N_() marked: translate with _() */
   /* Default range in file units; NaN min: around the base setup's value. */
   double min, step, max;
 } MmmStudyParamName;
 
-typedef struct {
-  const char *name;  /* study short name: "grip_g" */
-  const char *label; /* N_() marked, for the check box and the plot selector */
+typedef struct
+{
+  const char *name;    /* study short name: "grip_g" */
+  const char *label;   /* N_() marked, for the check box and the plot selector */
   const char *heading; /* N_() marked, short: a table column */
-  gboolean checked;  /* shown by default */
+  gboolean checked;    /* shown by default */
 } MmmStudyKpiName;
 
 /* The common parameters, NULL-path-terminated. */

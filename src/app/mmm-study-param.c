@@ -38,7 +38,11 @@ struct _MmmStudyParam
 
 G_DEFINE_FINAL_TYPE (MmmStudyParam, mmm_study_param, GTK_TYPE_GRID)
 
-enum { SIGNAL_CHANGED, N_SIGNALS };
+enum
+{
+  SIGNAL_CHANGED,
+  N_SIGNALS
+};
 static guint mmm_study_param_signals[N_SIGNALS];
 
 const char *
@@ -46,7 +50,7 @@ mmm_study_param_path_label (const char *path)
 {
   for (const MmmStudyParamName *p = mmm_study_param_names (); p->path != NULL; p++)
     if (g_strcmp0 (p->path, path) == 0)
-      return _(p->label);
+      return _ (p->label);
   return path;
 }
 
@@ -93,7 +97,7 @@ mmm_study_param_values (MmmStudyParam *self, int *n)
       *n = -1;
       return NULL;
     }
-  double *values = malloc ((size_t) *n * sizeof *values);
+  double *values = malloc ((size_t)*n * sizeof *values);
   for (int i = 0; i < *n; i++)
     values[i] = min + i * step;
   return values;
@@ -119,10 +123,10 @@ mmm_study_param_update_count (MmmStudyParam *self)
   if (n > 0)
     text = g_strdup_printf (ngettext ("%d value", "%d values", n), n);
   else
-    text = g_strdup (_("No values: check the range or the list"));
+    text = g_strdup (_ ("No values: check the range or the list"));
   gtk_label_set_text (self->count_label, text);
   mmm_field_set_widget_invalid (GTK_WIDGET (self->mode_stack),
-                                n > 0 ? NULL : _("No values: check the range or the list"));
+                                n > 0 ? NULL : _ ("No values: check the range or the list"));
 }
 
 /* Checks the path against the base setup and shows its value or the error
@@ -138,14 +142,14 @@ mmm_study_param_check_path (MmmStudyParam *self)
   if (self->base == NULL)
     message = g_strdup ("");
   else if (path[0] == '\0')
-    message = g_strdup (_("Choose a parameter or type a key path"));
+    message = g_strdup (_ ("Choose a parameter or type a key path"));
   else if (mmm_setup_get_by_path (self->base, path, &self->base_value, &core_error) != MMM_OK)
     message = g_strdup (core_error.message);
   else
     {
       self->path_ok = TRUE;
       g_autofree char *unit = g_strstrip (g_strdup (mmm_setup_path_unit (path)));
-      message = g_strdup_printf (_("Base value: %g %s"), self->base_value, unit);
+      message = g_strdup_printf (_ ("Base value: %g %s"), self->base_value, unit);
     }
   gtk_label_set_text (self->path_message, message);
   mmm_field_set_widget_invalid (GTK_WIDGET (self->path_entry),
@@ -161,8 +165,8 @@ mmm_study_param_fill_combo (MmmStudyParam *self)
   gtk_combo_box_text_remove_all (self->path_combo);
   for (const MmmStudyParamName *p = mmm_study_param_names (); p->path != NULL; p++)
     if (mmm_study_param_name_applies (p->path, type))
-      gtk_combo_box_text_append (self->path_combo, p->path, _(p->label));
-  gtk_combo_box_text_append (self->path_combo, MMM_STUDY_PARAM_OTHER, _("Other key path"));
+      gtk_combo_box_text_append (self->path_combo, p->path, _ (p->label));
+  gtk_combo_box_text_append (self->path_combo, MMM_STUDY_PARAM_OTHER, _ ("Other key path"));
   if (!gtk_combo_box_set_active_id (GTK_COMBO_BOX (self->path_combo),
                                     gtk_entry_get_text (self->path_entry)))
     gtk_combo_box_set_active_id (GTK_COMBO_BOX (self->path_combo), MMM_STUDY_PARAM_OTHER);
@@ -198,8 +202,8 @@ mmm_study_param_set_values (MmmStudyParam *self, const double *values, int n)
   for (int i = 0; i < n; i++)
     {
       char buf[G_ASCII_DTOSTR_BUF_SIZE];
-      g_string_append_printf (text, "%s%s", i ? "; " : "", g_ascii_dtostr (buf, sizeof buf,
-                                                                          values[i]));
+      g_string_append_printf (text, "%s%s", i ? "; " : "",
+                              g_ascii_dtostr (buf, sizeof buf, values[i]));
     }
   gtk_entry_set_text (self->values_entry, text->str);
   gtk_combo_box_set_active_id (GTK_COMBO_BOX (self->mode_combo), "values");
@@ -257,8 +261,8 @@ mmm_study_param_get (MmmStudyParam *self, MmmStudyParameter *param, GError **err
   if (n < 1)
     {
       free (values);
-      g_set_error (error, MMM_GERROR, MMM_ERROR_RANGE, _("%s: no values: check the range or the list"),
-                   path);
+      g_set_error (error, MMM_GERROR, MMM_ERROR_RANGE,
+                   _ ("%s: no values: check the range or the list"), path);
       return FALSE;
     }
   g_strlcpy (param->path, path, sizeof param->path);
@@ -326,9 +330,8 @@ mmm_study_param_class_init (MmmStudyParamClass *klass)
 {
   GtkWidgetClass *widget_class = GTK_WIDGET_CLASS (klass);
 
-  mmm_study_param_signals[SIGNAL_CHANGED] =
-      g_signal_new ("changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                    G_TYPE_NONE, 0);
+  mmm_study_param_signals[SIGNAL_CHANGED] = g_signal_new (
+      "changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/study-param.ui");
   gtk_widget_class_bind_template_child (widget_class, MmmStudyParam, path_combo);
   gtk_widget_class_bind_template_child (widget_class, MmmStudyParam, path_entry);

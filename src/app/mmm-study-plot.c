@@ -24,12 +24,17 @@ struct _MmmStudyPlot
 
 G_DEFINE_FINAL_TYPE (MmmStudyPlot, mmm_study_plot, GTK_TYPE_DRAWING_AREA)
 
-enum { SIGNAL_VARIANT_CLICKED, N_SIGNALS };
+enum
+{
+  SIGNAL_VARIANT_CLICKED,
+  N_SIGNALS
+};
 static guint mmm_study_plot_signals[N_SIGNALS];
 
 /* The curves of the KPI: built for each draw and each click (a study has at
  * most a few thousand points), so nothing cached can go stale. */
-typedef struct {
+typedef struct
+{
   int n0, n1, n_keys, n_series;
   double *x, *y;
   MmmPlotSeries *series;
@@ -71,7 +76,7 @@ mmm_study_plot_data_build (MmmStudyPlot *self, MmmStudyPlotData *d)
   d->n1 = sw->n_parameters > 1 ? sw->parameters[1].n_values : 1;
   d->n_series = d->n1 * d->n_keys;
   d->x = g_new0 (double, d->n0);
-  d->y = g_new0 (double, (gsize) d->n0 * d->n_series);
+  d->y = g_new0 (double, (gsize)d->n0 * d->n_series);
   d->series = g_new0 (MmmPlotSeries, d->n_series);
   d->labels = g_new0 (char *, d->n_series);
   for (int i = 0; i < d->n0; i++)
@@ -80,10 +85,10 @@ mmm_study_plot_data_build (MmmStudyPlot *self, MmmStudyPlotData *d)
     for (int k = 0; k < d->n_keys; k++)
       {
         int s = j * d->n_keys + k;
-        const char *side = d->n_keys < 2 ? NULL : k == 0 ? _("left turns") : _("right turns");
+        const char *side = d->n_keys < 2 ? NULL : k == 0 ? _ ("left turns") : _ ("right turns");
         for (int i = 0; i < d->n0; i++)
-          d->y[s * d->n0 + i] = mmm_study_result_get_value (self->result, i * d->n1 + j,
-                                                            d->keys[k]);
+          d->y[s * d->n0 + i]
+              = mmm_study_result_get_value (self->result, i * d->n1 + j, d->keys[k]);
         if (sw->n_parameters > 1)
           d->labels[s] = side != NULL ? g_strdup_printf ("%s = %g, %s", sw->parameters[1].label,
                                                          sw->parameters[1].values[j], side)
@@ -95,14 +100,16 @@ mmm_study_plot_data_build (MmmStudyPlot *self, MmmStudyPlotData *d)
       }
   const MmmStudyKpiName *name = mmm_study_kpi_name_find (self->kpi);
   const MmmKpiItem *item = mmm_study_result_find_item (self->result, d->keys[0]);
-  const char *label = name != NULL ? _(name->label) : self->kpi;
-  d->title = g_strdup_printf (_("%s vs %s"), label, sw->parameters[0].label);
+  const char *label = name != NULL ? _ (name->label) : self->kpi;
+  d->title = g_strdup_printf (_ ("%s vs %s"), label, sw->parameters[0].label);
   d->x_label = g_strdup (sw->parameters[0].label);
   d->y_label = item != NULL && item->unit != NULL && item->unit[0] != '\0'
-                   ? g_strdup_printf ("%s (%s)", label, _(item->unit))
+                   ? g_strdup_printf ("%s (%s)", label, _ (item->unit))
                    : g_strdup (label);
-  d->curves = (MmmPlotCurves){ d->title, mmm_study_result_get_study (self->result)->name,
-                               d->x_label, d->y_label, d->series, d->n_series, NULL };
+  d->curves = (MmmPlotCurves){ d->title,   mmm_study_result_get_study (self->result)->name,
+                               d->x_label, d->y_label,
+                               d->series,  d->n_series,
+                               NULL };
   return TRUE;
 }
 
@@ -111,14 +118,21 @@ mmm_study_plot_draw_heatmap (MmmStudyPlot *self, MmmStudyPlotData *d, cairo_t *c
                              int height)
 {
   const MmmStudySweep *sw = mmm_study_result_get_sweep (self->result);
-  g_autofree double *cells = g_new0 (double, (gsize) d->n0 * d->n1);
+  g_autofree double *cells = g_new0 (double, (gsize)d->n0 * d->n1);
 
   /* A sidecar's map shows left turns: the right-turn lines mirror them. */
   for (int v = 0; v < d->n0 * d->n1; v++)
     cells[v] = mmm_study_result_get_value (self->result, v, d->keys[0]);
-  MmmPlotHeatmap map = { d->title, d->curves.subtitle, d->x_label, sw->parameters[1].label,
-                         d->y_label, d->n0, d->n1, sw->parameters[0].values,
-                         sw->parameters[1].values, cells };
+  MmmPlotHeatmap map = { d->title,
+                         d->curves.subtitle,
+                         d->x_label,
+                         sw->parameters[1].label,
+                         d->y_label,
+                         d->n0,
+                         d->n1,
+                         sw->parameters[0].values,
+                         sw->parameters[1].values,
+                         cells };
   mmm_plot_draw_heatmap (&map, &self->style, cr, width, height);
 }
 
@@ -171,7 +185,7 @@ mmm_study_plot_draw (GtkWidget *widget, cairo_t *cr)
 
   if (!mmm_study_plot_data_build (self, &d))
     {
-      MmmPlotCurves empty = { _("No study results yet"), NULL, "", "", NULL, 0, NULL };
+      MmmPlotCurves empty = { _ ("No study results yet"), NULL, "", "", NULL, 0, NULL };
       MmmPlotView view;
       mmm_plot_view_init (&view);
       mmm_plot_curves_autoscale (&empty, &view);
@@ -280,9 +294,9 @@ mmm_study_plot_class_init (MmmStudyPlotClass *klass)
   GTK_WIDGET_CLASS (klass)->draw = mmm_study_plot_draw;
   GTK_WIDGET_CLASS (klass)->button_press_event = mmm_study_plot_button_press;
   G_OBJECT_CLASS (klass)->finalize = mmm_study_plot_finalize;
-  mmm_study_plot_signals[SIGNAL_VARIANT_CLICKED] =
-      g_signal_new ("variant-clicked", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
-                    NULL, NULL, G_TYPE_NONE, 1, G_TYPE_INT);
+  mmm_study_plot_signals[SIGNAL_VARIANT_CLICKED]
+      = g_signal_new ("variant-clicked", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
+                      NULL, NULL, G_TYPE_NONE, 1, G_TYPE_INT);
 }
 
 static void

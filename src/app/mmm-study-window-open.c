@@ -73,11 +73,11 @@ mmm_study_window_open_file (MmmStudyWindow *self, const char *path)
     if (mmm_study_kpi_name_find (study.kpis[k]) != NULL)
       mmm_study_window_set_kpi (self, study.kpis[k], TRUE);
     else
-      g_string_append_printf (notes, _(" KPI %s is not offered here."), study.kpis[k]);
+      g_string_append_printf (notes, _ (" KPI %s is not offered here."), study.kpis[k]);
   if (study.n_sweeps > 1)
-    g_string_append_printf (notes, _(" The study has %d sweeps: the first is shown."),
+    g_string_append_printf (notes, _ (" The study has %d sweeps: the first is shown."),
                             study.n_sweeps);
-  g_autofree char *text = g_strdup_printf (_("Opened “%s”.%s"), study.name, notes->str);
+  g_autofree char *text = g_strdup_printf (_ ("Opened “%s”.%s"), study.name, notes->str);
   gtk_label_set_text (self->status_label, text);
   gtk_widget_set_tooltip_text (GTK_WIDGET (self->status_label), text);
   mmm_study_clear (&study);
@@ -101,11 +101,12 @@ void
 mmm_study_window_open_cb (GSimpleAction *action, GVariant *param, gpointer user_data)
 {
   MmmStudyWindow *self = MMM_STUDY_WINDOW (user_data);
-  GtkFileChooserNative *dialog = gtk_file_chooser_native_new (
-      _("Open Study"), GTK_WINDOW (self), GTK_FILE_CHOOSER_ACTION_OPEN, _("_Open"), _("_Cancel"));
+  GtkFileChooserNative *dialog
+      = gtk_file_chooser_native_new (_ ("Open Study"), GTK_WINDOW (self),
+                                     GTK_FILE_CHOOSER_ACTION_OPEN, _ ("_Open"), _ ("_Cancel"));
   GtkFileFilter *filter = gtk_file_filter_new ();
 
-  gtk_file_filter_set_name (filter, _("Study files (YAML)"));
+  gtk_file_filter_set_name (filter, _ ("Study files (YAML)"));
   gtk_file_filter_add_pattern (filter, "*.yaml");
   gtk_file_filter_add_pattern (filter, "*.yml");
   gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog), filter);

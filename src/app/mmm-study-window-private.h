@@ -31,9 +31,9 @@ struct _MmmStudyWindow
   MmmStudyPlot *plot;
   GSimpleActionGroup *actions;
 
-  MmmWindow *main;   /* weak: the window outlives us (destroy-with-parent) */
-  MmmSetup base;     /* what the variants change */
-  char *study_name;  /* of an opened study file; NULL: the main window's setup */
+  MmmWindow *main;  /* weak: the window outlives us (destroy-with-parent) */
+  MmmSetup base;    /* what the variants change */
+  char *study_name; /* of an opened study file; NULL: the main window's setup */
   GCancellable *cancellable;
   MmmStudyResult *result;
   GPtrArray *kpi_keys;   /* KPI list keys of the table's KPI columns, in order */

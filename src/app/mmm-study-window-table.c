@@ -24,19 +24,19 @@ mmm_study_window_table_fill (MmmStudyWindow *self)
       const char *suggestion = NULL;
       if (!gtk_toggle_button_get_active (self->kpi_checks[k]))
         continue;
-      int n = mmm_cli_study_kpi_resolve (mmm_study_kpi_names ()[k].name, sidecar, keys,
-                                         &suggestion);
+      int n
+          = mmm_cli_study_kpi_resolve (mmm_study_kpi_names ()[k].name, sidecar, keys, &suggestion);
       for (int i = 0; i < n; i++)
         {
-          const char *heading = _(mmm_study_kpi_names ()[k].heading);
+          const char *heading = _ (mmm_study_kpi_names ()[k].heading);
           g_ptr_array_add (self->kpi_keys, g_strdup (keys[i]));
           /* A sidecar's two sides: "Grip L", "Grip R". */
           g_ptr_array_add (self->kpi_titles,
                            n < 2 ? g_strdup (heading)
-                                 : g_strdup_printf ("%s %s", heading, i == 0 ? _("L") : _("R")));
+                                 : g_strdup_printf ("%s %s", heading, i == 0 ? _ ("L") : _ ("R")));
         }
     }
-  int n_columns = MMM_STUDY_N_FIXED_COLUMNS + (int) self->kpi_keys->len;
+  int n_columns = MMM_STUDY_N_FIXED_COLUMNS + (int)self->kpi_keys->len;
   types = g_new (GType, n_columns);
   types[MMM_STUDY_COLUMN_VARIANT] = G_TYPE_INT;
   types[MMM_STUDY_COLUMN_VALUE0] = G_TYPE_DOUBLE;
@@ -54,14 +54,14 @@ mmm_study_window_table_fill (MmmStudyWindow *self)
                           sw->n_parameters > 1 ? mmm_study_variant_value (sw, v, 1) : NAN,
                           MMM_STUDY_COLUMN_STATUS,
                           mmm_study_result_variant_ok (self->result, v)
-                              ? _("ok")
+                              ? _ ("ok")
                               : mmm_study_result_variant_error (self->result, v),
                           -1);
       for (guint k = 0; k < self->kpi_keys->len; k++)
-        gtk_list_store_set (store, &iter, MMM_STUDY_N_FIXED_COLUMNS + (int) k,
-                            mmm_study_result_get_value (self->result, v,
-                                                        g_ptr_array_index (self->kpi_keys, k)),
-                            -1);
+        gtk_list_store_set (
+            store, &iter, MMM_STUDY_N_FIXED_COLUMNS + (int)k,
+            mmm_study_result_get_value (self->result, v, g_ptr_array_index (self->kpi_keys, k)),
+            -1);
     }
   gtk_tree_view_set_model (self->results_view, GTK_TREE_MODEL (store));
 }
@@ -112,8 +112,7 @@ mmm_study_window_table_columns (MmmStudyWindow *self)
     gtk_tree_view_remove_column (self->results_view, l->data);
   g_list_free (old);
   for (int p = 0; p < sw->n_parameters; p++)
-    mmm_study_window_add_column (self, sw->parameters[p].label, MMM_STUDY_COLUMN_VALUE0 + p,
-                                 TRUE);
+    mmm_study_window_add_column (self, sw->parameters[p].label, MMM_STUDY_COLUMN_VALUE0 + p, TRUE);
   for (guint k = 0; k < self->kpi_keys->len; k++)
     {
       const char *key = g_ptr_array_index (self->kpi_keys, k);
@@ -122,12 +121,12 @@ mmm_study_window_table_columns (MmmStudyWindow *self)
       const char *heading = g_ptr_array_index (self->kpi_titles, k);
       if (item != NULL && item->unit != NULL && item->unit[0] != '\0'
           && strcmp (item->unit, "-") != 0)
-        title = g_strdup_printf ("%s (%s)", heading, _(item->unit));
+        title = g_strdup_printf ("%s (%s)", heading, _ (item->unit));
       else
         title = g_strdup (heading);
-      mmm_study_window_add_column (self, title, MMM_STUDY_N_FIXED_COLUMNS + (int) k, TRUE);
+      mmm_study_window_add_column (self, title, MMM_STUDY_N_FIXED_COLUMNS + (int)k, TRUE);
     }
-  mmm_study_window_add_column (self, _("Status"), MMM_STUDY_COLUMN_STATUS, FALSE);
+  mmm_study_window_add_column (self, _ ("Status"), MMM_STUDY_COLUMN_STATUS, FALSE);
 }
 
 void

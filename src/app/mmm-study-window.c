@@ -11,7 +11,11 @@
 
 G_DEFINE_FINAL_TYPE (MmmStudyWindow, mmm_study_window, GTK_TYPE_WINDOW)
 
-enum { SIGNAL_FINISHED, N_SIGNALS };
+enum
+{
+  SIGNAL_FINISHED,
+  N_SIGNALS
+};
 static guint mmm_study_window_signals[N_SIGNALS];
 
 static int
@@ -51,21 +55,21 @@ mmm_study_window_update (MmmStudyWindow *self)
   for (int p = 0; p < mmm_study_window_n_parameters (self); p++)
     n *= mmm_study_param_count (self->params[p]);
   if (n == 0)
-    text = g_strdup (_("Fix the marked fields to run the study"));
+    text = g_strdup (_ ("Fix the marked fields to run the study"));
   else if (n > MMM_STUDY_MAX_VARIANTS)
-    text = g_strdup_printf (_("%ld variants: at most %d per study"), n, MMM_STUDY_MAX_VARIANTS);
+    text = g_strdup_printf (_ ("%ld variants: at most %d per study"), n, MMM_STUDY_MAX_VARIANTS);
   else
-    text = g_strdup_printf (ngettext ("%ld variant, each a full run", "%ld variants, each a full run",
-                                      n), n);
+    text = g_strdup_printf (
+        ngettext ("%ld variant, each a full run", "%ld variants, each a full run", n), n);
   gtk_label_set_text (self->variants_label, text);
   mmm_study_window_set_action_enabled (self, "run",
                                        !running && n > 0 && n <= MMM_STUDY_MAX_VARIANTS);
   mmm_study_window_set_action_enabled (self, "cancel", running);
   mmm_study_window_set_action_enabled (self, "open", !running);
   int v = mmm_study_window_selected_variant (self);
-  mmm_study_window_set_action_enabled (
-      self, "load-variant",
-      self->result != NULL && v >= 0 && mmm_study_result_variant_ok (self->result, v));
+  mmm_study_window_set_action_enabled (self, "load-variant",
+                                       self->result != NULL && v >= 0
+                                           && mmm_study_result_variant_ok (self->result, v));
 }
 
 void
@@ -74,12 +78,12 @@ mmm_study_window_update_base_label (MmmStudyWindow *self)
   g_autofree char *text = NULL;
 
   if (self->study_name != NULL)
-    text = g_strdup_printf (_("Base: the setup of study “%s”, with its overrides"),
+    text = g_strdup_printf (_ ("Base: the setup of study “%s”, with its overrides"),
                             self->study_name);
   else
     {
       g_autofree char *name = mmm_document_dup_display_name (mmm_window_get_document (self->main));
-      text = g_strdup_printf (_("Base: a copy of “%s” as it was when this window opened"), name);
+      text = g_strdup_printf (_ ("Base: a copy of “%s” as it was when this window opened"), name);
     }
   gtk_label_set_text (self->base_label, text);
 }
@@ -88,13 +92,14 @@ mmm_study_window_update_base_label (MmmStudyWindow *self)
 static void
 mmm_study_window_fill_kpi_combo (MmmStudyWindow *self)
 {
-  g_autofree char *active = g_strdup (gtk_combo_box_get_active_id (GTK_COMBO_BOX (self->kpi_combo)));
+  g_autofree char *active
+      = g_strdup (gtk_combo_box_get_active_id (GTK_COMBO_BOX (self->kpi_combo)));
 
   gtk_combo_box_text_remove_all (self->kpi_combo);
   for (int k = 0; mmm_study_kpi_names ()[k].name != NULL; k++)
     if (gtk_toggle_button_get_active (self->kpi_checks[k]))
       gtk_combo_box_text_append (self->kpi_combo, mmm_study_kpi_names ()[k].name,
-                                 _(mmm_study_kpi_names ()[k].label));
+                                 _ (mmm_study_kpi_names ()[k].label));
   if (active == NULL || !gtk_combo_box_set_active_id (GTK_COMBO_BOX (self->kpi_combo), active))
     gtk_combo_box_set_active (GTK_COMBO_BOX (self->kpi_combo), 0);
 }
@@ -115,9 +120,9 @@ static void
 mmm_study_window_progress_cb (int done, int total, gpointer user_data)
 {
   MmmStudyWindow *self = user_data;
-  g_autofree char *text = g_strdup_printf (_("%d of %d variants"), done, total);
+  g_autofree char *text = g_strdup_printf (_ ("%d of %d variants"), done, total);
 
-  gtk_progress_bar_set_fraction (self->progress_bar, total > 0 ? (double) done / total : 0);
+  gtk_progress_bar_set_fraction (self->progress_bar, total > 0 ? (double)done / total : 0);
   gtk_progress_bar_set_text (self->progress_bar, text);
 }
 
@@ -135,7 +140,7 @@ mmm_study_window_finished_cb (GObject *source, GAsyncResult *res, gpointer user_
   if (result == NULL)
     {
       gtk_label_set_text (self->status_label, error->message);
-      gtk_progress_bar_set_text (self->progress_bar, _("Cancelled"));
+      gtk_progress_bar_set_text (self->progress_bar, _ ("Cancelled"));
     }
   else
     {
@@ -148,7 +153,7 @@ mmm_study_window_finished_cb (GObject *source, GAsyncResult *res, gpointer user_
           = failed == 0 ? g_strdup_printf (ngettext ("%d variant ran. Select one to load it.",
                                                      "%d variants ran. Select one to load it.", n),
                                            n)
-                        : g_strdup_printf (_("%d of %d variants failed: see the Status column"),
+                        : g_strdup_printf (_ ("%d of %d variants failed: see the Status column"),
                                            failed, n);
       gtk_label_set_text (self->status_label, text);
       mmm_study_window_progress_cb (n, n, self);
@@ -165,7 +170,7 @@ mmm_study_window_run_cb (GSimpleAction *action, GVariant *param, gpointer user_d
   MmmStudy study;
 
   memset (&study, 0, sizeof study);
-  g_strlcpy (study.name, self->study_name != NULL ? self->study_name : _("Design study"),
+  g_strlcpy (study.name, self->study_name != NULL ? self->study_name : _ ("Design study"),
              sizeof study.name);
   study.n_sweeps = 1;
   study.sweeps[0].n_parameters = mmm_study_window_n_parameters (self);
@@ -176,8 +181,7 @@ mmm_study_window_run_cb (GSimpleAction *action, GVariant *param, gpointer user_d
         mmm_study_clear (&study);
         return;
       }
-  for (int k = 0; mmm_study_kpi_names ()[k].name != NULL && study.n_kpis < MMM_STUDY_MAX_KPIS;
-       k++)
+  for (int k = 0; mmm_study_kpi_names ()[k].name != NULL && study.n_kpis < MMM_STUDY_MAX_KPIS; k++)
     if (gtk_toggle_button_get_active (self->kpi_checks[k]))
       g_strlcpy (study.kpis[study.n_kpis++], mmm_study_kpi_names ()[k].name, sizeof study.kpis[0]);
   if (mmm_setup_copy (&study.base, &self->base) != MMM_OK)
@@ -191,7 +195,7 @@ mmm_study_window_run_cb (GSimpleAction *action, GVariant *param, gpointer user_d
   g_set_object (&self->cancellable, g_cancellable_new ());
   g_object_unref (self->cancellable);
   mmm_study_window_progress_cb (0, mmm_study_sweep_variants (&study.sweeps[0]), self);
-  gtk_label_set_text (self->status_label, _("Running the study…"));
+  gtk_label_set_text (self->status_label, _ ("Running the study…"));
   mmm_study_job_start_async (&study, self->cancellable, mmm_study_window_progress_cb, self,
                              mmm_study_window_finished_cb, g_object_ref (self));
   mmm_study_window_update (self);
@@ -224,7 +228,7 @@ mmm_study_window_load_variant_cb (GSimpleAction *action, GVariant *param, gpoint
   mmm_window_load_variant (self->main, &setup, TRUE);
   mmm_setup_clear (&setup);
   g_autofree char *text = g_strdup_printf (
-      _("Variant %d is now the main window's setup; the previous result is the baseline"), v + 1);
+      _ ("Variant %d is now the main window's setup; the previous result is the baseline"), v + 1);
   gtk_label_set_text (self->status_label, text);
 }
 
@@ -270,8 +274,8 @@ mmm_study_window_heatmap_toggled_cb (GtkToggleButton *button, MmmStudyWindow *se
 }
 
 static void
-mmm_study_window_row_activated_cb (GtkTreeView *view, GtkTreePath *path,
-                                   GtkTreeViewColumn *column, MmmStudyWindow *self)
+mmm_study_window_row_activated_cb (GtkTreeView *view, GtkTreePath *path, GtkTreeViewColumn *column,
+                                   MmmStudyWindow *self)
 {
   g_action_group_activate_action (G_ACTION_GROUP (self->actions), "load-variant", NULL);
 }
@@ -353,7 +357,7 @@ mmm_study_window_get_kpi_column (MmmStudyWindow *self, const char *key)
   g_return_val_if_fail (MMM_IS_STUDY_WINDOW (self), -1);
   for (guint k = 0; k < self->kpi_keys->len; k++)
     if (g_strcmp0 (g_ptr_array_index (self->kpi_keys, k), key) == 0)
-      return MMM_STUDY_N_FIXED_COLUMNS + (int) k;
+      return MMM_STUDY_N_FIXED_COLUMNS + (int)k;
   return -1;
 }
 
@@ -368,7 +372,7 @@ mmm_study_window_dispose (GObject *object)
   g_clear_object (&self->actions);
   g_clear_object (&self->result);
   if (self->main != NULL)
-    g_object_remove_weak_pointer (G_OBJECT (self->main), (gpointer *) &self->main);
+    g_object_remove_weak_pointer (G_OBJECT (self->main), (gpointer *)&self->main);
   self->main = NULL;
   G_OBJECT_CLASS (mmm_study_window_parent_class)->dispose (object);
 }
@@ -397,9 +401,9 @@ mmm_study_window_class_init (MmmStudyWindowClass *klass)
 
   /* Emitted when a study ends: TRUE when it ran to the end, FALSE when
      cancelled. */
-  mmm_study_window_signals[SIGNAL_FINISHED] =
-      g_signal_new ("finished", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL,
-                    NULL, G_TYPE_NONE, 1, G_TYPE_BOOLEAN);
+  mmm_study_window_signals[SIGNAL_FINISHED]
+      = g_signal_new ("finished", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                      G_TYPE_NONE, 1, G_TYPE_BOOLEAN);
 
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/study-window.ui");
   gtk_widget_class_bind_template_child (widget_class, MmmStudyWindow, header_bar);
@@ -434,16 +438,16 @@ mmm_study_window_compose (MmmStudyWindow *self)
       self->params[p] = MMM_STUDY_PARAM (mmm_study_param_new ());
       gtk_box_pack_start (p == 0 ? self->param1_box : self->param2_box,
                           GTK_WIDGET (self->params[p]), FALSE, TRUE, 0);
-      g_signal_connect_swapped (self->params[p], "changed",
-                                G_CALLBACK (mmm_study_window_update), self);
+      g_signal_connect_swapped (self->params[p], "changed", G_CALLBACK (mmm_study_window_update),
+                                self);
     }
   while (kpis[n_kpis].name != NULL)
     n_kpis++;
   self->kpi_checks = g_new0 (GtkToggleButton *, n_kpis);
   for (int k = 0; k < n_kpis; k++)
     {
-      GtkWidget *check = gtk_check_button_new_with_label (_(kpis[k].heading));
-      gtk_widget_set_tooltip_text (check, _(kpis[k].label));
+      GtkWidget *check = gtk_check_button_new_with_label (_ (kpis[k].heading));
+      gtk_widget_set_tooltip_text (check, _ (kpis[k].label));
       gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (check), kpis[k].checked);
       g_signal_connect (check, "toggled", G_CALLBACK (mmm_study_window_kpi_toggled_cb), self);
       gtk_container_add (GTK_CONTAINER (self->kpi_flow), check);
@@ -472,14 +476,15 @@ mmm_study_window_init (MmmStudyWindow *self)
   gtk_widget_insert_action_group (GTK_WIDGET (self), "study", G_ACTION_GROUP (self->actions));
   mmm_study_window_compose (self);
   mmm_study_window_fill_kpi_combo (self);
-  gtk_label_set_text (self->status_label, _("Choose the parameters and press Run Study"));
+  gtk_label_set_text (self->status_label, _ ("Choose the parameters and press Run Study"));
   gtk_progress_bar_set_text (self->progress_bar, "");
 }
 
 GtkWidget *
 mmm_study_window_new (MmmWindow *main)
 {
-  static const struct {
+  static const struct
+  {
     const char *action;
     const char *accels[2];
   } accels[] = {
@@ -500,7 +505,7 @@ mmm_study_window_new (MmmWindow *main)
         gtk_application_set_accels_for_action (application, accels[i].action, accels[i].accels);
     }
   self->main = main;
-  g_object_add_weak_pointer (G_OBJECT (main), (gpointer *) &self->main);
+  g_object_add_weak_pointer (G_OBJECT (main), (gpointer *)&self->main);
   mmm_study_window_set_base (self, mmm_document_get_setup (mmm_window_get_document (main)));
   mmm_study_param_set_path (self->params[0], "derived.roll_stiffness_front_share_pct");
   mmm_study_param_set_path (self->params[1], "derived.speed_kph");

@@ -17,7 +17,8 @@ G_DECLARE_FINAL_TYPE (MmmStudyWindow, mmm_study_window, MMM, STUDY_WINDOW, GtkWi
 
 /* The results table's fixed columns; the KPI columns (G_TYPE_DOUBLE, NaN
  * when unavailable) follow. */
-enum {
+enum
+{
   MMM_STUDY_COLUMN_VARIANT = 0, /* int, 0-based */
   MMM_STUDY_COLUMN_VALUE0,      /* double: the first parameter's value */
   MMM_STUDY_COLUMN_VALUE1,      /* double: the second's (NaN with one) */

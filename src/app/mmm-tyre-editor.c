@@ -26,7 +26,8 @@ struct _MmmTyreEditor
 
 G_DEFINE_FINAL_TYPE (MmmTyreEditor, mmm_tyre_editor, GTK_TYPE_GRID)
 
-enum {
+enum
+{
   PROP_0,
   PROP_DOCUMENT,
   PROP_AXLE,
@@ -42,17 +43,12 @@ mmm_tyre_editor_spec (MmmTyreEditor *self)
 
   switch (self->axle)
     {
-    case MMM_AXLE_REAR:
-      return &setup->car.tyre_rear;
-    case MMM_AXLE_SIDECAR_FRONT:
-      return &setup->sidecar.front.tyre;
-    case MMM_AXLE_SIDECAR_REAR:
-      return &setup->sidecar.rear.tyre;
-    case MMM_AXLE_SIDECAR_SIDE:
-      return &setup->sidecar.side.tyre;
+    case MMM_AXLE_REAR: return &setup->car.tyre_rear;
+    case MMM_AXLE_SIDECAR_FRONT: return &setup->sidecar.front.tyre;
+    case MMM_AXLE_SIDECAR_REAR: return &setup->sidecar.rear.tyre;
+    case MMM_AXLE_SIDECAR_SIDE: return &setup->sidecar.side.tyre;
     case MMM_AXLE_FRONT:
-    default:
-      return &setup->car.tyre_front;
+    default: return &setup->car.tyre_front;
     }
 }
 
@@ -63,22 +59,21 @@ mmm_tyre_editor_show_info (MmmTyreEditor *self)
 
   if (spec->model == MMM_TYRE_MODEL_LINEAR)
     {
-      g_autofree char *text = g_strdup_printf (_("Linear tyre, cornering stiffness %.0f N/deg"),
+      g_autofree char *text = g_strdup_printf (_ ("Linear tyre, cornering stiffness %.0f N/deg"),
                                                spec->cornering_stiffness_n_per_rad * M_PI / 180.0);
       gtk_label_set_text (self->info_label, text);
       return;
     }
   if (spec->tir_file[0] == '\0')
     {
-      gtk_label_set_text (self->info_label, _("No tyre file: the run needs one"));
+      gtk_label_set_text (self->info_label, _ ("No tyre file: the run needs one"));
       return;
     }
   /* Radius and width in mm and loads in N, the way tyre data sheets quote them. */
   g_autofree char *text = g_strdup_printf (
-      _("MF%.1f, %s side, radius %.0f mm, width %.0f mm, nominal load %.0f N, "
-        "nominal pressure %.0f kPa"),
-      spec->tir.fittyp / 10.0,
-      spec->tir.tyre_side == MMM_TYRE_SIDE_LEFT ? _("left") : _("right"),
+      _ ("MF%.1f, %s side, radius %.0f mm, width %.0f mm, nominal load %.0f N, "
+         "nominal pressure %.0f kPa"),
+      spec->tir.fittyp / 10.0, spec->tir.tyre_side == MMM_TYRE_SIDE_LEFT ? _ ("left") : _ ("right"),
       spec->tir.UNLOADED_RADIUS * 1e3, spec->tir.WIDTH * 1e3, spec->tir.FNOMIN,
       spec->tir.NOMPRES * 1e-3);
   gtk_label_set_text (self->info_label, text);
@@ -115,7 +110,7 @@ mmm_tyre_editor_load (MmmTyreEditor *self)
                              spec->pressure_pa > 0 ? spec->pressure_pa * 1e-3 : 0.0);
   gtk_spin_button_set_value (self->friction_spin, spec->friction_scale);
   gtk_combo_box_set_active_id (GTK_COMBO_BOX (self->mirror_combo),
-                               mirror_ids[CLAMP ((int) spec->mirror, 0, 2)]);
+                               mirror_ids[CLAMP ((int)spec->mirror, 0, 2)]);
   mmm_tyre_editor_mark_file (self, NULL);
   mmm_tyre_editor_show_info (self);
   self->loading = FALSE;
@@ -188,7 +183,7 @@ mmm_tyre_editor_pressure_output_cb (GtkSpinButton *spin, MmmTyreEditor *self)
   /* 0 is "the file's nominal pressure", which a bare 0 kPa would misstate. */
   if (gtk_spin_button_get_value (spin) <= 0.0)
     {
-      gtk_entry_set_text (GTK_ENTRY (spin), _("nominal"));
+      gtk_entry_set_text (GTK_ENTRY (spin), _ ("nominal"));
       return TRUE;
     }
   return FALSE;
@@ -200,7 +195,7 @@ mmm_tyre_editor_pressure_input_cb (GtkSpinButton *spin, double *new_value, MmmTy
   const char *text = gtk_entry_get_text (GTK_ENTRY (spin));
   char *end = NULL;
 
-  if (g_strcmp0 (text, _("nominal")) == 0)
+  if (g_strcmp0 (text, _ ("nominal")) == 0)
     {
       *new_value = 0.0;
       return TRUE;
@@ -234,7 +229,7 @@ mmm_tyre_editor_mirror_changed_cb (GtkComboBox *combo, MmmTyreEditor *self)
 
   if (self->loading || active < 0)
     return;
-  mmm_tyre_editor_spec (self)->mirror = (MmmTyreMirror) active;
+  mmm_tyre_editor_spec (self)->mirror = (MmmTyreMirror)active;
   mmm_document_changed (self->document);
 }
 
@@ -255,10 +250,10 @@ mmm_tyre_editor_constructed (GObject *object)
   G_OBJECT_CLASS (mmm_tyre_editor_parent_class)->constructed (object);
   g_return_if_fail (MMM_IS_DOCUMENT (self->document));
   static const char *const titles[] = {
-    N_("Front axle"), N_("Rear axle"), N_("Front wheel"), N_("Rear wheel"), N_("Side wheel"),
+    N_ ("Front axle"), N_ ("Rear axle"), N_ ("Front wheel"), N_ ("Rear wheel"), N_ ("Side wheel"),
   };
 
-  gtk_label_set_text (self->title_label, _(titles[self->axle]));
+  gtk_label_set_text (self->title_label, _ (titles[self->axle]));
   mmm_tyre_editor_load (self);
 }
 
@@ -269,14 +264,9 @@ mmm_tyre_editor_get_property (GObject *object, guint prop_id, GValue *value, GPa
 
   switch (prop_id)
     {
-    case PROP_DOCUMENT:
-      g_value_set_object (value, self->document);
-      break;
-    case PROP_AXLE:
-      g_value_set_int (value, (int) self->axle);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_DOCUMENT: g_value_set_object (value, self->document); break;
+    case PROP_AXLE: g_value_set_int (value, (int)self->axle); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -288,14 +278,9 @@ mmm_tyre_editor_set_property (GObject *object, guint prop_id, const GValue *valu
 
   switch (prop_id)
     {
-    case PROP_DOCUMENT:
-      self->document = g_value_dup_object (value);
-      break;
-    case PROP_AXLE:
-      self->axle = (MmmAxle) g_value_get_int (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_DOCUMENT: self->document = g_value_dup_object (value); break;
+    case PROP_AXLE: self->axle = (MmmAxle)g_value_get_int (value); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -310,13 +295,13 @@ mmm_tyre_editor_class_init (MmmTyreEditorClass *klass)
   object_class->get_property = mmm_tyre_editor_get_property;
   object_class->set_property = mmm_tyre_editor_set_property;
 
-  mmm_tyre_editor_props[PROP_DOCUMENT] =
-      g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
-                           G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
+  mmm_tyre_editor_props[PROP_DOCUMENT]
+      = g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
+                             G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
   /* An MmmAxle; int rather than a registered enum type for a private list. */
-  mmm_tyre_editor_props[PROP_AXLE] =
-      g_param_spec_int ("axle", NULL, NULL, MMM_AXLE_FRONT, MMM_AXLE_SIDECAR_SIDE, MMM_AXLE_FRONT,
-                        G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
+  mmm_tyre_editor_props[PROP_AXLE]
+      = g_param_spec_int ("axle", NULL, NULL, MMM_AXLE_FRONT, MMM_AXLE_SIDECAR_SIDE, MMM_AXLE_FRONT,
+                          G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, mmm_tyre_editor_props);
 
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/tyre-editor.ui");
@@ -344,5 +329,5 @@ mmm_tyre_editor_init (MmmTyreEditor *self)
 GtkWidget *
 mmm_tyre_editor_new (MmmDocument *document, MmmAxle axle)
 {
-  return g_object_new (MMM_TYPE_TYRE_EDITOR, "document", document, "axle", (int) axle, NULL);
+  return g_object_new (MMM_TYPE_TYRE_EDITOR, "document", document, "axle", (int)axle, NULL);
 }

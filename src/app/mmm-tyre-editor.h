@@ -10,12 +10,13 @@
 G_BEGIN_DECLS
 
 /* Which MmmTyreSpec an editor edits: a car's axle or a sidecar's wheel. */
-typedef enum {
-  MMM_AXLE_FRONT = 0,       /* car.tyre_front */
-  MMM_AXLE_REAR,            /* car.tyre_rear */
-  MMM_AXLE_SIDECAR_FRONT,   /* sidecar.front.tyre */
-  MMM_AXLE_SIDECAR_REAR,    /* sidecar.rear.tyre */
-  MMM_AXLE_SIDECAR_SIDE,    /* sidecar.side.tyre */
+typedef enum
+{
+  MMM_AXLE_FRONT = 0,     /* car.tyre_front */
+  MMM_AXLE_REAR,          /* car.tyre_rear */
+  MMM_AXLE_SIDECAR_FRONT, /* sidecar.front.tyre */
+  MMM_AXLE_SIDECAR_REAR,  /* sidecar.rear.tyre */
+  MMM_AXLE_SIDECAR_SIDE,  /* sidecar.side.tyre */
 } MmmAxle;
 
 #define MMM_TYPE_TYRE_EDITOR (mmm_tyre_editor_get_type ())

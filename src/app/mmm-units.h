@@ -3,8 +3,9 @@
  * as chassis drawings give them). */
 #pragma once
 
-typedef enum {
-  MMM_UNIT_SI = 0,          /* shown as stored */
+typedef enum
+{
+  MMM_UNIT_SI = 0, /* shown as stored */
   MMM_UNIT_DEG_FROM_RAD,
   MMM_UNIT_KMH_FROM_MPS,
   MMM_UNIT_KPA_FROM_PA,

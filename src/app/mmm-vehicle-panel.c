@@ -65,7 +65,8 @@ struct _MmmVehiclePanel
 
 G_DEFINE_FINAL_TYPE (MmmVehiclePanel, mmm_vehicle_panel, GTK_TYPE_BOX)
 
-enum {
+enum
+{
   PROP_0,
   PROP_DOCUMENT,
   N_PROPS
@@ -73,7 +74,7 @@ enum {
 
 static GParamSpec *mmm_vehicle_panel_props[N_PROPS];
 
-#define SPIN(widget, member, unit, key)                                                 \
+#define SPIN(widget, member, unit, key)                                                            \
   MMM_FIELD_SPIN (MmmVehiclePanel, MmmSetup, widget, car.member, MMM_FIELD_DOUBLE, unit, key)
 
 /* The keys are the setup file's (core/mmm-setup-yaml.h), as mmm_setup_validate
@@ -87,8 +88,10 @@ static const MmmFieldSpec mmm_vehicle_panel_fields[] = {
   SPIN (wheelbase_spin, wheelbase_m, MMM_UNIT_MM_FROM_M, "vehicle.geometry.wheelbase_m"),
   SPIN (track_front_spin, track_front_m, MMM_UNIT_MM_FROM_M, "vehicle.geometry.track_front_m"),
   SPIN (track_rear_spin, track_rear_m, MMM_UNIT_MM_FROM_M, "vehicle.geometry.track_rear_m"),
-  SPIN (unsprung_mass_front_spin, unsprung_mass_front_kg, MMM_UNIT_SI, "vehicle.suspension.unsprung_mass_front_kg"),
-  SPIN (unsprung_mass_rear_spin, unsprung_mass_rear_kg, MMM_UNIT_SI, "vehicle.suspension.unsprung_mass_rear_kg"),
+  SPIN (unsprung_mass_front_spin, unsprung_mass_front_kg, MMM_UNIT_SI,
+        "vehicle.suspension.unsprung_mass_front_kg"),
+  SPIN (unsprung_mass_rear_spin, unsprung_mass_rear_kg, MMM_UNIT_SI,
+        "vehicle.suspension.unsprung_mass_rear_kg"),
   SPIN (unsprung_height_front_spin, unsprung_cg_height_front_m, MMM_UNIT_MM_FROM_M,
         "vehicle.suspension.unsprung_cg_height_front_m"),
   SPIN (unsprung_height_rear_spin, unsprung_cg_height_rear_m, MMM_UNIT_MM_FROM_M,
@@ -101,24 +104,33 @@ static const MmmFieldSpec mmm_vehicle_panel_fields[] = {
         MMM_UNIT_NM_PER_DEG_FROM_NM_PER_RAD, "vehicle.suspension.roll_stiffness_front_nm_per_deg"),
   SPIN (roll_stiffness_rear_spin, roll_stiffness_rear_nm_per_rad,
         MMM_UNIT_NM_PER_DEG_FROM_NM_PER_RAD, "vehicle.suspension.roll_stiffness_rear_nm_per_deg"),
-  SPIN (toe_front_spin, static_toe_front_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.alignment.static_toe_front_deg"),
-  SPIN (toe_rear_spin, static_toe_rear_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.alignment.static_toe_rear_deg"),
-  SPIN (camber_front_spin, static_camber_front_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.alignment.static_camber_front_deg"),
-  SPIN (camber_rear_spin, static_camber_rear_rad, MMM_UNIT_DEG_FROM_RAD, "vehicle.alignment.static_camber_rear_deg"),
+  SPIN (toe_front_spin, static_toe_front_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.alignment.static_toe_front_deg"),
+  SPIN (toe_rear_spin, static_toe_rear_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.alignment.static_toe_rear_deg"),
+  SPIN (camber_front_spin, static_camber_front_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.alignment.static_camber_front_deg"),
+  SPIN (camber_rear_spin, static_camber_rear_rad, MMM_UNIT_DEG_FROM_RAD,
+        "vehicle.alignment.static_camber_rear_deg"),
   SPIN (steer_left_c1_spin, steer_left_c1, MMM_UNIT_SI, "vehicle.steering.left_c1"),
   SPIN (steer_left_c2_spin, steer_left_c2, MMM_UNIT_SI, "vehicle.steering.left_c2_per_deg"),
   SPIN (steer_right_c1_spin, steer_right_c1, MMM_UNIT_SI, "vehicle.steering.right_c1"),
   SPIN (steer_right_c2_spin, steer_right_c2, MMM_UNIT_SI, "vehicle.steering.right_c2_per_deg"),
   SPIN (steering_ratio_spin, steering_ratio, MMM_UNIT_SI, "vehicle.steering.steering_ratio"),
   SPIN (ackermann_spin, ackermann_factor, MMM_UNIT_SI, "vehicle.steering.ackermann_factor"),
-  SPIN (roll_camber_front_c1_spin, roll_camber_front_c1, MMM_UNIT_SI, "vehicle.camber_kinematics.roll_camber_front_c1"),
-  SPIN (roll_camber_rear_c1_spin, roll_camber_rear_c1, MMM_UNIT_SI, "vehicle.camber_kinematics.roll_camber_rear_c1"),
-  SPIN (roll_camber_front_c2_spin, roll_camber_front_c2, MMM_UNIT_SI, "vehicle.camber_kinematics.roll_camber_front_c2_per_deg"),
-  SPIN (roll_camber_rear_c2_spin, roll_camber_rear_c2, MMM_UNIT_SI, "vehicle.camber_kinematics.roll_camber_rear_c2_per_deg"),
+  SPIN (roll_camber_front_c1_spin, roll_camber_front_c1, MMM_UNIT_SI,
+        "vehicle.camber_kinematics.roll_camber_front_c1"),
+  SPIN (roll_camber_rear_c1_spin, roll_camber_rear_c1, MMM_UNIT_SI,
+        "vehicle.camber_kinematics.roll_camber_rear_c1"),
+  SPIN (roll_camber_front_c2_spin, roll_camber_front_c2, MMM_UNIT_SI,
+        "vehicle.camber_kinematics.roll_camber_front_c2_per_deg"),
+  SPIN (roll_camber_rear_c2_spin, roll_camber_rear_c2, MMM_UNIT_SI,
+        "vehicle.camber_kinematics.roll_camber_rear_c2_per_deg"),
   SPIN (kpi_c0_spin, kpi_front_c0_deg, MMM_UNIT_SI, "vehicle.camber_kinematics.kpi_front_deg"),
   SPIN (kpi_c1_spin, kpi_front_c1, MMM_UNIT_SI, "vehicle.camber_kinematics.kpi_front_c1"),
   SPIN (kpi_c2_spin, kpi_front_c2, MMM_UNIT_SI, "vehicle.camber_kinematics.kpi_front_c2_per_deg"),
-  SPIN (caster_c0_spin, caster_front_c0_deg, MMM_UNIT_SI, "vehicle.camber_kinematics.caster_front_deg"),
+  SPIN (caster_c0_spin, caster_front_c0_deg, MMM_UNIT_SI,
+        "vehicle.camber_kinematics.caster_front_deg"),
   SPIN (caster_c1_spin, caster_front_c1, MMM_UNIT_SI, "vehicle.camber_kinematics.caster_front_c1"),
   SPIN (air_density_spin, air_density_kg_per_m3, MMM_UNIT_SI, "vehicle.aero.air_density_kg_per_m3"),
   SPIN (cla_spin, downforce_cla_m2, MMM_UNIT_SI, "vehicle.aero.downforce_cla_m2"),
@@ -145,7 +157,7 @@ mmm_vehicle_panel_load (MmmVehiclePanel *self)
   self->loading = TRUE;
   mmm_field_load (self, mmm_vehicle_panel_fields, G_N_ELEMENTS (mmm_vehicle_panel_fields), setup);
   gtk_combo_box_set_active (GTK_COMBO_BOX (self->steering_mode_combo),
-                            (int) setup->car.steering_mode);
+                            (int)setup->car.steering_mode);
   mmm_vehicle_panel_show_steering_mode (self, setup->car.steering_mode);
   gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->rear_driven_check),
                                 setup->car.rear_axle_driven);
@@ -162,10 +174,10 @@ mmm_vehicle_panel_steering_mode_changed_cb (GtkComboBox *combo, MmmVehiclePanel 
 
   if (active < 0)
     return;
-  mmm_vehicle_panel_show_steering_mode (self, (MmmSteeringMode) active);
+  mmm_vehicle_panel_show_steering_mode (self, (MmmSteeringMode)active);
   if (self->loading)
     return;
-  mmm_document_edit (self->document)->car.steering_mode = (MmmSteeringMode) active;
+  mmm_document_edit (self->document)->car.steering_mode = (MmmSteeringMode)active;
   mmm_document_changed (self->document);
 }
 
@@ -273,11 +285,8 @@ mmm_vehicle_panel_get_property (GObject *object, guint prop_id, GValue *value, G
 
   switch (prop_id)
     {
-    case PROP_DOCUMENT:
-      g_value_set_object (value, self->document);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_DOCUMENT: g_value_set_object (value, self->document); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -289,11 +298,8 @@ mmm_vehicle_panel_set_property (GObject *object, guint prop_id, const GValue *va
 
   switch (prop_id)
     {
-    case PROP_DOCUMENT:
-      self->document = g_value_dup_object (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    case PROP_DOCUMENT: self->document = g_value_dup_object (value); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
 
@@ -308,9 +314,9 @@ mmm_vehicle_panel_class_init (MmmVehiclePanelClass *klass)
   object_class->get_property = mmm_vehicle_panel_get_property;
   object_class->set_property = mmm_vehicle_panel_set_property;
 
-  mmm_vehicle_panel_props[PROP_DOCUMENT] =
-      g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
-                           G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
+  mmm_vehicle_panel_props[PROP_DOCUMENT]
+      = g_param_spec_object ("document", NULL, NULL, MMM_TYPE_DOCUMENT,
+                             G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, mmm_vehicle_panel_props);
 
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/vehicle-panel.ui");
@@ -361,7 +367,8 @@ mmm_vehicle_panel_class_init (MmmVehiclePanelClass *klass)
   CHILD (tyre_rear_box);
   CHILD (notes_buffer);
 #undef CHILD
-  gtk_widget_class_bind_template_callback (widget_class, mmm_vehicle_panel_steering_mode_changed_cb);
+  gtk_widget_class_bind_template_callback (widget_class,
+                                           mmm_vehicle_panel_steering_mode_changed_cb);
   gtk_widget_class_bind_template_callback (widget_class, mmm_vehicle_panel_rear_driven_toggled_cb);
   gtk_widget_class_bind_template_callback (widget_class, mmm_vehicle_panel_notes_changed_cb);
 }

@@ -11,7 +11,8 @@
 /* What to do once the user has saved or discarded the edits. */
 typedef void (*MmmWindowContinuation) (MmmWindow *self, gpointer data);
 
-typedef struct {
+typedef struct
+{
   MmmWindow *self;
   MmmWindowContinuation next;
   gpointer data;
@@ -43,9 +44,7 @@ mmm_window_guard_response_cb (GtkDialog *dialog, int response, MmmWindowGuard *g
   gtk_widget_destroy (GTK_WIDGET (dialog));
   switch (response)
     {
-    case GTK_RESPONSE_REJECT: /* discard */
-      mmm_window_guard_continue (guard);
-      break;
+    case GTK_RESPONSE_REJECT: /* discard */ mmm_window_guard_continue (guard); break;
     case GTK_RESPONSE_ACCEPT: /* save first */
       {
         const char *path = mmm_document_get_path (guard->self->document);
@@ -57,8 +56,7 @@ mmm_window_guard_response_cb (GtkDialog *dialog, int response, MmmWindowGuard *g
           mmm_window_guard_free (guard);
       }
       break;
-    default:
-      mmm_window_guard_free (guard);
+    default: mmm_window_guard_free (guard);
     }
 }
 
@@ -81,16 +79,15 @@ mmm_window_guard_then (MmmWindow *self, MmmWindowContinuation next, gpointer dat
   g_autofree char *name = mmm_document_dup_display_name (self->document);
   GtkWidget *dialog = gtk_message_dialog_new (
       GTK_WINDOW (self), GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT, GTK_MESSAGE_QUESTION,
-      GTK_BUTTONS_NONE, _("Save the changes to “%s”?"), name);
+      GTK_BUTTONS_NONE, _ ("Save the changes to “%s”?"), name);
   gtk_message_dialog_format_secondary_text (GTK_MESSAGE_DIALOG (dialog), "%s",
-                                            _("Unsaved changes will be lost."));
-  gtk_dialog_add_buttons (GTK_DIALOG (dialog), _("_Discard"), GTK_RESPONSE_REJECT, _("_Cancel"),
-                          GTK_RESPONSE_CANCEL, _("_Save"), GTK_RESPONSE_ACCEPT, NULL);
+                                            _ ("Unsaved changes will be lost."));
+  gtk_dialog_add_buttons (GTK_DIALOG (dialog), _ ("_Discard"), GTK_RESPONSE_REJECT, _ ("_Cancel"),
+                          GTK_RESPONSE_CANCEL, _ ("_Save"), GTK_RESPONSE_ACCEPT, NULL);
   gtk_dialog_set_default_response (GTK_DIALOG (dialog), GTK_RESPONSE_ACCEPT);
-  gtk_style_context_add_class (
-      gtk_widget_get_style_context (
-          gtk_dialog_get_widget_for_response (GTK_DIALOG (dialog), GTK_RESPONSE_REJECT)),
-      "destructive-action");
+  gtk_style_context_add_class (gtk_widget_get_style_context (gtk_dialog_get_widget_for_response (
+                                   GTK_DIALOG (dialog), GTK_RESPONSE_REJECT)),
+                               "destructive-action");
   g_signal_connect (dialog, "response", G_CALLBACK (mmm_window_guard_response_cb), guard);
   gtk_widget_show (dialog);
 }
@@ -108,7 +105,7 @@ mmm_window_save_to (MmmWindow *self, const char *path)
   mmm_setup_io_rebase_tyres (mmm_document_edit (self->document), old_dir, new_dir);
   if (!mmm_setup_io_save (mmm_document_get_setup (self->document), path, &error))
     {
-      mmm_window_show_error (self, _("The setup could not be saved"), error);
+      mmm_window_show_error (self, _ ("The setup could not be saved"), error);
       return FALSE;
     }
   mmm_document_set_path (self->document, path);
@@ -134,7 +131,7 @@ static GtkFileFilter *
 mmm_window_setup_filter (void)
 {
   static const char *const patterns[] = { "*.yaml", "*.yml", NULL };
-  return mmm_window_filter (_("Setup files (YAML)"), patterns);
+  return mmm_window_filter (_ ("Setup files (YAML)"), patterns);
 }
 
 static void
@@ -157,8 +154,9 @@ mmm_window_save_as_response_cb (GtkNativeDialog *dialog, int response, MmmWindow
 static void
 mmm_window_save_as_then (MmmWindow *self, MmmWindowGuard *guard)
 {
-  GtkFileChooserNative *dialog = gtk_file_chooser_native_new (
-      _("Save Setup"), GTK_WINDOW (self), GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"), _("_Cancel"));
+  GtkFileChooserNative *dialog
+      = gtk_file_chooser_native_new (_ ("Save Setup"), GTK_WINDOW (self),
+                                     GTK_FILE_CHOOSER_ACTION_SAVE, _ ("_Save"), _ ("_Cancel"));
   const char *path = mmm_document_get_path (self->document);
 
   gtk_file_chooser_set_do_overwrite_confirmation (GTK_FILE_CHOOSER (dialog), TRUE);
@@ -183,7 +181,7 @@ mmm_window_open_path (MmmWindow *self, gpointer data)
 
   /* Nothing half-loaded: the reader fills a fresh setup or nothing. */
   if (!mmm_window_load_file (self, path, &error))
-    mmm_window_show_error (self, _("The setup could not be opened"), error);
+    mmm_window_show_error (self, _ ("The setup could not be opened"), error);
 }
 
 static void
@@ -217,8 +215,9 @@ static void
 mmm_window_open_action_cb (GSimpleAction *action, GVariant *param, gpointer user_data)
 {
   MmmWindow *self = MMM_WINDOW (user_data);
-  GtkFileChooserNative *dialog = gtk_file_chooser_native_new (
-      _("Open Setup"), GTK_WINDOW (self), GTK_FILE_CHOOSER_ACTION_OPEN, _("_Open"), _("_Cancel"));
+  GtkFileChooserNative *dialog
+      = gtk_file_chooser_native_new (_ ("Open Setup"), GTK_WINDOW (self),
+                                     GTK_FILE_CHOOSER_ACTION_OPEN, _ ("_Open"), _ ("_Cancel"));
 
   gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog), mmm_window_setup_filter ());
   g_signal_connect (dialog, "response", G_CALLBACK (mmm_window_open_response_cb), self);
@@ -288,7 +287,7 @@ mmm_window_export_results_response_cb (GtkNativeDialog *dialog, int response, Mm
   if (path == NULL || self->result == NULL)
     return;
   if (!mmm_result_export_file (self->result, path, &error))
-    mmm_window_show_error (self, _("The results could not be exported"), error);
+    mmm_window_show_error (self, _ ("The results could not be exported"), error);
 }
 
 static void
@@ -297,14 +296,15 @@ mmm_window_export_results_action_cb (GSimpleAction *action, GVariant *param, gpo
   MmmWindow *self = MMM_WINDOW (user_data);
   static const char *const csv[] = { "*.csv", NULL };
   static const char *const json[] = { "*.json", NULL };
-  GtkFileChooserNative *dialog = gtk_file_chooser_native_new (
-      _("Export Results"), GTK_WINDOW (self), GTK_FILE_CHOOSER_ACTION_SAVE, _("_Export"),
-      _("_Cancel"));
+  GtkFileChooserNative *dialog
+      = gtk_file_chooser_native_new (_ ("Export Results"), GTK_WINDOW (self),
+                                     GTK_FILE_CHOOSER_ACTION_SAVE, _ ("_Export"), _ ("_Cancel"));
 
   gtk_file_chooser_set_do_overwrite_confirmation (GTK_FILE_CHOOSER (dialog), TRUE);
   gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog),
-                               mmm_window_filter (_("Grid points (CSV)"), csv));
-  gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog), mmm_window_filter (_("KPIs (JSON)"), json));
+                               mmm_window_filter (_ ("Grid points (CSV)"), csv));
+  gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog),
+                               mmm_window_filter (_ ("KPIs (JSON)"), json));
   gtk_file_chooser_set_current_name (GTK_FILE_CHOOSER (dialog), "results.csv");
   g_signal_connect (dialog, "response", G_CALLBACK (mmm_window_export_results_response_cb), self);
   gtk_native_dialog_show (GTK_NATIVE_DIALOG (dialog));
@@ -326,12 +326,12 @@ mmm_window_export_plot_response_cb (GtkNativeDialog *dialog, int response, MmmWi
   if (mmm_plot_format_from_name (path, &format, &core_error) != MMM_OK)
     {
       g_set_error (&error, G_IO_ERROR, G_IO_ERROR_INVALID_FILENAME, "%s",
-                   _("Name the file .png, .svg or .pdf"));
-      mmm_window_show_error (self, _("The plot could not be exported"), error);
+                   _ ("Name the file .png, .svg or .pdf"));
+      mmm_window_show_error (self, _ ("The plot could not be exported"), error);
       return;
     }
   if (!mmm_plot_area_export (mmm_plot_panel_get_current (self->plot_panel), path, format, &error))
-    mmm_window_show_error (self, _("The plot could not be exported"), error);
+    mmm_window_show_error (self, _ ("The plot could not be exported"), error);
 }
 
 static void
@@ -340,15 +340,15 @@ mmm_window_export_plot_action_cb (GSimpleAction *action, GVariant *param, gpoint
   MmmWindow *self = MMM_WINDOW (user_data);
   static const char *const images[] = { "*.png", "*.svg", "*.pdf", NULL };
   MmmPlotArea *area = mmm_plot_panel_get_current (self->plot_panel);
-  GtkFileChooserNative *dialog = gtk_file_chooser_native_new (
-      _("Export Plot"), GTK_WINDOW (self), GTK_FILE_CHOOSER_ACTION_SAVE, _("_Export"),
-      _("_Cancel"));
-  g_autofree char *name = g_strdup_printf ("%s.png",
-                                           mmm_plot_kind_name (mmm_plot_area_get_kind (area)));
+  GtkFileChooserNative *dialog
+      = gtk_file_chooser_native_new (_ ("Export Plot"), GTK_WINDOW (self),
+                                     GTK_FILE_CHOOSER_ACTION_SAVE, _ ("_Export"), _ ("_Cancel"));
+  g_autofree char *name
+      = g_strdup_printf ("%s.png", mmm_plot_kind_name (mmm_plot_area_get_kind (area)));
 
   gtk_file_chooser_set_do_overwrite_confirmation (GTK_FILE_CHOOSER (dialog), TRUE);
   gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog),
-                               mmm_window_filter (_("PNG, SVG or PDF"), images));
+                               mmm_window_filter (_ ("PNG, SVG or PDF"), images));
   gtk_file_chooser_set_current_name (GTK_FILE_CHOOSER (dialog), name);
   g_signal_connect (dialog, "response", G_CALLBACK (mmm_window_export_plot_response_cb), self);
   gtk_native_dialog_show (GTK_NATIVE_DIALOG (dialog));
@@ -367,7 +367,7 @@ mmm_window_export_report_response_cb (GtkNativeDialog *dialog, int response, Mmm
     return;
   /* Six pages of vector drawing: well under a second, so no background task. */
   if (!mmm_result_export_report (self->result, path, &error))
-    mmm_window_show_error (self, _("The report could not be exported"), error);
+    mmm_window_show_error (self, _ ("The report could not be exported"), error);
 }
 
 static void
@@ -375,12 +375,12 @@ mmm_window_export_report_action_cb (GSimpleAction *action, GVariant *param, gpoi
 {
   MmmWindow *self = MMM_WINDOW (user_data);
   static const char *const pdf[] = { "*.pdf", NULL };
-  GtkFileChooserNative *dialog = gtk_file_chooser_native_new (
-      _("Export Report"), GTK_WINDOW (self), GTK_FILE_CHOOSER_ACTION_SAVE, _("_Export"),
-      _("_Cancel"));
+  GtkFileChooserNative *dialog
+      = gtk_file_chooser_native_new (_ ("Export Report"), GTK_WINDOW (self),
+                                     GTK_FILE_CHOOSER_ACTION_SAVE, _ ("_Export"), _ ("_Cancel"));
 
   gtk_file_chooser_set_do_overwrite_confirmation (GTK_FILE_CHOOSER (dialog), TRUE);
-  gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog), mmm_window_filter (_("PDF"), pdf));
+  gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (dialog), mmm_window_filter (_ ("PDF"), pdf));
   gtk_file_chooser_set_current_name (GTK_FILE_CHOOSER (dialog), "report.pdf");
   g_signal_connect (dialog, "response", G_CALLBACK (mmm_window_export_report_response_cb), self);
   gtk_native_dialog_show (GTK_NATIVE_DIALOG (dialog));
@@ -399,7 +399,8 @@ const gsize mmm_window_n_file_actions = G_N_ELEMENTS (mmm_window_file_actions);
 
 /* Drag and drop ---------------------------------------------------------- */
 
-typedef struct {
+typedef struct
+{
   MmmWindow *self;
   char *path;
 } MmmWindowTyreDrop;
@@ -407,8 +408,8 @@ typedef struct {
 static void
 mmm_window_tyre_drop_response_cb (GtkDialog *dialog, int response, MmmWindowTyreDrop *drop)
 {
-  gboolean sidecar = mmm_document_get_setup (drop->self->document)->vehicle_type
-                     == MMM_VEHICLE_SIDECAR;
+  gboolean sidecar
+      = mmm_document_get_setup (drop->self->document)->vehicle_type == MMM_VEHICLE_SIDECAR;
 
   gtk_widget_destroy (GTK_WIDGET (dialog));
   for (int i = 0; i < (sidecar ? 3 : 2); i++)
@@ -419,11 +420,11 @@ mmm_window_tyre_drop_response_cb (GtkDialog *dialog, int response, MmmWindowTyre
         continue;
       MmmTyreEditor *editor
           = sidecar ? mmm_sidecar_panel_get_tyre_editor (drop->self->sidecar_panel,
-                                                         (MmmAxle) (MMM_AXLE_SIDECAR_FRONT + i))
-                    : mmm_vehicle_panel_get_tyre_editor (drop->self->vehicle_panel, (MmmAxle) i);
+                                                         (MmmAxle)(MMM_AXLE_SIDECAR_FRONT + i))
+                    : mmm_vehicle_panel_get_tyre_editor (drop->self->vehicle_panel, (MmmAxle)i);
       if (!mmm_tyre_editor_load_tir (editor, drop->path, &error))
         {
-          mmm_window_show_error (drop->self, _("The tyre file could not be read"), error);
+          mmm_window_show_error (drop->self, _ ("The tyre file could not be read"), error);
           break;
         }
     }
@@ -440,25 +441,24 @@ mmm_window_ask_tyre_axle (MmmWindow *self, const char *path)
   gboolean sidecar = mmm_document_get_setup (self->document)->vehicle_type == MMM_VEHICLE_SIDECAR;
   GtkWidget *dialog = gtk_message_dialog_new (
       GTK_WINDOW (self), GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT, GTK_MESSAGE_QUESTION,
-      GTK_BUTTONS_NONE, sidecar ? _("Use “%s” on which wheel?") : _("Use “%s” on which axle?"),
+      GTK_BUTTONS_NONE, sidecar ? _ ("Use “%s” on which wheel?") : _ ("Use “%s” on which axle?"),
       name);
 
   drop->self = g_object_ref (self);
   drop->path = g_strdup (path);
   if (sidecar)
-    gtk_dialog_add_buttons (GTK_DIALOG (dialog), _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Front"),
-                            1, _("_Rear"), 2, _("_Side"), 4, _("_All"), 7, NULL);
+    gtk_dialog_add_buttons (GTK_DIALOG (dialog), _ ("_Cancel"), GTK_RESPONSE_CANCEL, _ ("_Front"),
+                            1, _ ("_Rear"), 2, _ ("_Side"), 4, _ ("_All"), 7, NULL);
   else
-    gtk_dialog_add_buttons (GTK_DIALOG (dialog), _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Front"),
-                            1, _("_Rear"), 2, _("_Both"), 3, NULL);
+    gtk_dialog_add_buttons (GTK_DIALOG (dialog), _ ("_Cancel"), GTK_RESPONSE_CANCEL, _ ("_Front"),
+                            1, _ ("_Rear"), 2, _ ("_Both"), 3, NULL);
   g_signal_connect (dialog, "response", G_CALLBACK (mmm_window_tyre_drop_response_cb), drop);
   gtk_widget_show (dialog);
 }
 
 static void
 mmm_window_drag_data_received_cb (GtkWidget *widget, GdkDragContext *context, int x, int y,
-                                  GtkSelectionData *data, guint info, guint time,
-                                  MmmWindow *self)
+                                  GtkSelectionData *data, guint info, guint time, MmmWindow *self)
 {
   g_auto (GStrv) uris = gtk_selection_data_get_uris (data);
   gboolean handled = FALSE;

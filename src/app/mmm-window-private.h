@@ -40,7 +40,7 @@ struct _MmmWindow
   MmmResult *result;
   MmmResult *baseline;
   gboolean input_valid;
-  char *input_error;  /* why the input is invalid, for the status panel */
+  char *input_error; /* why the input is invalid, for the status panel */
   gboolean live;
 };
 

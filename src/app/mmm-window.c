@@ -9,7 +9,8 @@
 
 G_DEFINE_FINAL_TYPE (MmmWindow, mmm_window, GTK_TYPE_APPLICATION_WINDOW)
 
-enum {
+enum
+{
   SIGNAL_RESULT_CHANGED,
   SIGNAL_RUN_FAILED,
   N_SIGNALS
@@ -44,7 +45,7 @@ mmm_window_update_title (MmmWindow *self)
 {
   const MmmSetup *setup = mmm_document_get_setup (self->document);
   const char *path = mmm_document_get_path (self->document);
-  g_autofree char *file = path != NULL ? g_path_get_basename (path) : g_strdup (_("Not saved"));
+  g_autofree char *file = path != NULL ? g_path_get_basename (path) : g_strdup (_ ("Not saved"));
   g_autofree char *name = mmm_document_dup_display_name (self->document);
   const char *setup_name = setup->name[0] != '\0' ? setup->name : name;
   /* The GNOME convention: a leading bullet marks unsaved changes. */
@@ -61,8 +62,8 @@ mmm_window_update_title (MmmWindow *self)
 void
 mmm_window_show_error (MmmWindow *self, const char *primary, const GError *error)
 {
-  GtkWidget *dialog = gtk_message_dialog_new (GTK_WINDOW (self), GTK_DIALOG_MODAL
-                                                                   | GTK_DIALOG_DESTROY_WITH_PARENT,
+  GtkWidget *dialog = gtk_message_dialog_new (GTK_WINDOW (self),
+                                              GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT,
                                               GTK_MESSAGE_ERROR, GTK_BUTTONS_CLOSE, "%s", primary);
 
   gtk_message_dialog_format_secondary_text (GTK_MESSAGE_DIALOG (dialog), "%s",
@@ -87,7 +88,7 @@ mmm_window_validate (MmmWindow *self)
 
   if (!mmm_simulation_panel_is_valid (self->simulation_panel))
     {
-      self->input_error = g_strdup (_("The tolerance is not a number between 0 and 1"));
+      self->input_error = g_strdup (_ ("The tolerance is not a number between 0 and 1"));
       in_simulation = TRUE;
     }
   else if (!mmm_setup_io_validate (mmm_document_get_setup (self->document), &key, &error))
@@ -96,8 +97,9 @@ mmm_window_validate (MmmWindow *self)
       if (key != NULL)
         {
           in_vehicle = mmm_window_vehicle_mark_invalid (self, key, error->message);
-          in_simulation = !in_vehicle && mmm_simulation_panel_mark_invalid (self->simulation_panel,
-                                                                           key, error->message);
+          in_simulation
+              = !in_vehicle
+                && mmm_simulation_panel_mark_invalid (self->simulation_panel, key, error->message);
         }
     }
   /* The mark may sit on the hidden page: its tab says so too. */
@@ -108,7 +110,7 @@ mmm_window_validate (MmmWindow *self)
   if (!self->input_valid)
     {
       mmm_runner_cancel (self->runner);
-      mmm_status_panel_show_error (self->status_panel, _("Invalid input"), self->input_error);
+      mmm_status_panel_show_error (self->status_panel, _ ("Invalid input"), self->input_error);
     }
   mmm_window_update_actions (self);
 }
@@ -129,7 +131,7 @@ mmm_window_show_results (MmmWindow *self)
   if (self->result != NULL)
     mmm_kpi_panel_show (self->kpi_panel, self->result, self->baseline);
   else
-    mmm_kpi_panel_clear (self->kpi_panel, _("No result yet: run the simulation"));
+    mmm_kpi_panel_clear (self->kpi_panel, _ ("No result yet: run the simulation"));
   mmm_window_update_actions (self);
 }
 
@@ -147,8 +149,7 @@ void
 mmm_window_set_live (MmmWindow *self, gboolean live)
 {
   g_return_if_fail (MMM_IS_WINDOW (self));
-  g_action_group_change_action_state (G_ACTION_GROUP (self), "live",
-                                      g_variant_new_boolean (live));
+  g_action_group_change_action_state (G_ACTION_GROUP (self), "live", g_variant_new_boolean (live));
 }
 
 static void
@@ -159,7 +160,7 @@ mmm_window_document_changed_cb (MmmDocument *document, MmmWindow *self)
   if (self->input_valid && self->live)
     mmm_runner_run_later (self->runner);
   else if (self->input_valid && !mmm_runner_get_running (self->runner))
-    mmm_status_panel_show_idle (self->status_panel, _("Edited: press Run to update"));
+    mmm_status_panel_show_idle (self->status_panel, _ ("Edited: press Run to update"));
 }
 
 static void
@@ -172,7 +173,7 @@ mmm_window_document_replaced_cb (MmmDocument *document, MmmWindow *self)
   mmm_window_show_results (self);
   mmm_window_validate (self);
   if (self->input_valid)
-    mmm_status_panel_show_idle (self->status_panel, _("Ready"));
+    mmm_status_panel_show_idle (self->status_panel, _ ("Ready"));
   if (self->input_valid && self->live)
     mmm_runner_run_now (self->runner);
 }
@@ -195,8 +196,7 @@ mmm_window_runner_started_cb (MmmRunner *runner, MmmWindow *self)
 }
 
 static void
-mmm_window_runner_progress_cb (MmmRunner *runner, double fraction, double elapsed,
-                               MmmWindow *self)
+mmm_window_runner_progress_cb (MmmRunner *runner, double fraction, double elapsed, MmmWindow *self)
 {
   const MmmSimulation *sim = &mmm_document_get_setup (self->document)->simulation;
   int total = mmm_grid_axis_count (sim->delta_min_deg, sim->delta_step_deg, sim->delta_max_deg)
@@ -222,7 +222,7 @@ mmm_window_runner_finished_cb (MmmRunner *runner, MmmResult *result, MmmWindow *
 static void
 mmm_window_runner_failed_cb (MmmRunner *runner, const GError *error, MmmWindow *self)
 {
-  mmm_status_panel_show_error (self->status_panel, _("Run failed"), error->message);
+  mmm_status_panel_show_error (self->status_panel, _ ("Run failed"), error->message);
   mmm_window_update_actions (self);
   g_signal_emit (self, mmm_window_signals[SIGNAL_RUN_FAILED], 0, error);
 }
@@ -230,7 +230,7 @@ mmm_window_runner_failed_cb (MmmRunner *runner, const GError *error, MmmWindow *
 static void
 mmm_window_runner_cancelled_cb (MmmRunner *runner, MmmWindow *self)
 {
-  mmm_status_panel_show_idle (self->status_panel, _("Cancelled"));
+  mmm_status_panel_show_idle (self->status_panel, _ ("Cancelled"));
   mmm_window_update_actions (self);
 }
 
@@ -339,7 +339,7 @@ void
 mmm_window_show_inputs_page (MmmWindow *self, MmmWindowInputsPage page)
 {
   g_return_if_fail (MMM_IS_WINDOW (self));
-  gtk_notebook_set_current_page (self->input_notebook, (int) page);
+  gtk_notebook_set_current_page (self->input_notebook, (int)page);
 }
 
 MmmResult *
@@ -356,11 +356,11 @@ mmm_window_get_baseline (MmmWindow *self)
   return self->baseline;
 }
 
-#define MMM_WINDOW_GETTER(type, name)                                                       \
-  type *mmm_window_get_##name (MmmWindow *self)                                             \
-  {                                                                                          \
-    g_return_val_if_fail (MMM_IS_WINDOW (self), NULL);                                       \
-    return self->name;                                                                       \
+#define MMM_WINDOW_GETTER(type, name)                                                              \
+  type *mmm_window_get_##name (MmmWindow *self)                                                    \
+  {                                                                                                \
+    g_return_val_if_fail (MMM_IS_WINDOW (self), NULL);                                             \
+    return self->name;                                                                             \
   }
 
 MMM_WINDOW_GETTER (MmmDocument, document)
@@ -404,12 +404,12 @@ mmm_window_class_init (MmmWindowClass *klass)
   object_class->dispose = mmm_window_dispose;
 
   /* Emitted after a new result is shown in the plots and KPI zones. */
-  mmm_window_signals[SIGNAL_RESULT_CHANGED] =
-      g_signal_new ("result-changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
-                    NULL, NULL, G_TYPE_NONE, 0);
-  mmm_window_signals[SIGNAL_RUN_FAILED] =
-      g_signal_new ("run-failed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL,
-                    NULL, G_TYPE_NONE, 1, G_TYPE_ERROR);
+  mmm_window_signals[SIGNAL_RESULT_CHANGED]
+      = g_signal_new ("result-changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL,
+                      NULL, G_TYPE_NONE, 0);
+  mmm_window_signals[SIGNAL_RUN_FAILED]
+      = g_signal_new ("run-failed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL,
+                      NULL, G_TYPE_NONE, 1, G_TYPE_ERROR);
 
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/window.ui");
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, header_bar);
@@ -466,26 +466,25 @@ mmm_window_init (MmmWindow *self)
   g_action_map_add_action_entries (G_ACTION_MAP (self), mmm_window_actions,
                                    G_N_ELEMENTS (mmm_window_actions), self);
   g_action_map_add_action_entries (G_ACTION_MAP (self), mmm_window_file_actions,
-                                   (int) mmm_window_n_file_actions, self);
+                                   (int)mmm_window_n_file_actions, self);
 
   g_signal_connect (self->document, "changed", G_CALLBACK (mmm_window_document_changed_cb), self);
-  g_signal_connect (self->document, "replaced", G_CALLBACK (mmm_window_document_replaced_cb),
+  g_signal_connect (self->document, "replaced", G_CALLBACK (mmm_window_document_replaced_cb), self);
+  g_signal_connect (self->document, "notify::modified", G_CALLBACK (mmm_window_document_notify_cb),
                     self);
-  g_signal_connect (self->document, "notify::modified",
-                    G_CALLBACK (mmm_window_document_notify_cb), self);
   g_signal_connect (self->runner, "started", G_CALLBACK (mmm_window_runner_started_cb), self);
   g_signal_connect (self->runner, "progress", G_CALLBACK (mmm_window_runner_progress_cb), self);
   g_signal_connect (self->runner, "finished", G_CALLBACK (mmm_window_runner_finished_cb), self);
   g_signal_connect (self->runner, "failed", G_CALLBACK (mmm_window_runner_failed_cb), self);
   g_signal_connect (self->runner, "cancelled", G_CALLBACK (mmm_window_runner_cancelled_cb), self);
-  g_signal_connect_swapped (self->runner, "notify::running",
-                            G_CALLBACK (mmm_window_update_actions), self);
+  g_signal_connect_swapped (self->runner, "notify::running", G_CALLBACK (mmm_window_update_actions),
+                            self);
 
   mmm_window_files_init (self);
   mmm_window_update_title (self);
   mmm_window_validate (self);
   if (self->input_valid)
-    mmm_status_panel_show_idle (self->status_panel, _("Ready"));
+    mmm_status_panel_show_idle (self->status_panel, _ ("Ready"));
 }
 
 MmmWindow *

@@ -44,7 +44,8 @@ void mmm_window_load_variant (MmmWindow *self, const MmmSetup *variant,
 /* Whether edits start runs by themselves (default TRUE). */
 void mmm_window_set_live (MmmWindow *self, gboolean live);
 
-typedef enum {
+typedef enum
+{
   MMM_WINDOW_INPUTS_VEHICLE = 0,
   MMM_WINDOW_INPUTS_SIMULATION,
 } MmmWindowInputsPage;

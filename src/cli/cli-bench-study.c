@@ -60,8 +60,8 @@ mmm_cli_bench_study (FILE *out)
            "  %d variants on %d thread%s     %.3f s   %.1f ms per variant   (%d ran; %.3f s "
            "of processor time, %.3f s on %d idle cores)\n",
            study->base.name, result.n_variants, threads, threads == 1 ? "" : "s", seconds,
-           1e3 * seconds / (result.n_variants > 0 ? result.n_variants : 1), ok, cpu,
-           cpu / threads, threads);
+           1e3 * seconds / (result.n_variants > 0 ? result.n_variants : 1), ok, cpu, cpu / threads,
+           threads);
   if (status == 0)
     mmm_cli_study_result_clear (&result);
   mmm_study_clear (study);

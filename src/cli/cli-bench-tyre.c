@@ -28,7 +28,7 @@ mmm_cli_bench_tyre_now (void)
 static int
 mmm_cli_bench_tyre_compare (const void *a, const void *b)
 {
-  double x = *(const double *) a, y = *(const double *) b;
+  double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
 }
 
@@ -87,8 +87,8 @@ mmm_cli_bench_tyre (FILE *out)
         {
           MmmMf61Output o;
           mmm_mf61_eval (tyre, &points[i], NULL, &o);
-          checksum += o.fx_n + o.fy_n + o.mx_nm + o.my_nm + o.mz_nm + o.trail_m + o.mzr_nm
-                      + o.mu_x + o.mu_y + 1e-3 * (o.kya_n_per_rad + o.kxk_n) + o.flags;
+          checksum += o.fx_n + o.fy_n + o.mx_nm + o.my_nm + o.mz_nm + o.trail_m + o.mzr_nm + o.mu_x
+                      + o.mu_y + 1e-3 * (o.kya_n_per_rad + o.kxk_n) + o.flags;
         }
       double t1 = mmm_cli_bench_tyre_now ();
       for (int i = 0; i < MMM_BENCH_TYRE_POINTS; i++)

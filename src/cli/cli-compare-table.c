@@ -26,10 +26,10 @@ mmm_cli_compare_lists (const MmmCliCompareRun *runs, int n_runs)
   MmmCliCompareList *rows = &lists[n_runs];
   for (int r = 0; r < n_runs; r++)
     {
-      lists[r].n = runs[r].sidecar != NULL
-                       ? mmm_kpi_list_sidecar (runs[r].sidecar, lists[r].items,
-                                               MMM_KPI_LIST_SIDECAR_MAX)
-                       : mmm_kpi_list (runs[r].kpis, lists[r].items, MMM_KPI_LIST_MAX);
+      lists[r].n
+          = runs[r].sidecar != NULL
+                ? mmm_kpi_list_sidecar (runs[r].sidecar, lists[r].items, MMM_KPI_LIST_SIDECAR_MAX)
+                : mmm_kpi_list (runs[r].kpis, lists[r].items, MMM_KPI_LIST_MAX);
       for (int i = 0; i < lists[r].n && rows->n < MMM_KPI_LIST_SIDECAR_MAX; i++)
         if (mmm_kpi_list_find (rows->items, rows->n, lists[r].items[i].key) < 0)
           rows->items[rows->n++] = lists[r].items[i];
@@ -119,7 +119,9 @@ mmm_cli_compare_write_csv (FILE *out, const MmmCliCompareRun *runs, int n_runs)
           if (v == NULL || !v->at_grid_edge)
             continue;
           used += (size_t)snprintf (note + used, sizeof note - used, "%s%s%s",
-                                    any_edge ? ", " : used ? "; at_grid_edge: " : "at_grid_edge: ",
+                                    any_edge ? ", "
+                                    : used   ? "; at_grid_edge: "
+                                             : "at_grid_edge: ",
                                     runs[r].name, "");
           any_edge = true;
         }
@@ -230,8 +232,8 @@ mmm_cli_compare_print_table (FILE *out, const MmmCliCompareRun *runs, int n_runs
           bool edge = v != NULL && v->value.available && v->at_grid_edge;
           any_edge |= edge;
           bool residual = strstr (row->key, "residual") != NULL;
-          mmm_cli_compare_cell (out, v != NULL && v->value.available, v ? v->value.value : 0,
-                                false, edge, residual);
+          mmm_cli_compare_cell (out, v != NULL && v->value.available, v ? v->value.value : 0, false,
+                                edge, residual);
           if (runs[r].baseline != r)
             {
               double d = 0;

@@ -13,11 +13,11 @@
 
 typedef struct
 {
-  const char *name;    /* column / legend name, borrowed */
-  const MmmKpis *kpis; /* borrowed */
+  const char *name;              /* column / legend name, borrowed */
+  const MmmKpis *kpis;           /* borrowed */
   const MmmSidecarKpis *sidecar; /* a sidecar's both sides (left.*, right.* rows), borrowed;
                                     NULL for a car */
-  int baseline;        /* index of this run's baseline run; its own index for a baseline */
+  int baseline; /* index of this run's baseline run; its own index for a baseline */
 } MmmCliCompareRun;
 
 /* One row per scalar KPI (mmm-kpi-list.h; keys are kpi.json's flattened paths), the union

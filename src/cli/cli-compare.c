@@ -244,8 +244,8 @@ mmm_cli_compare_solve (const MmmCliCompareArgs *a, MmmCliCompareState *st, int s
     return mmm_cli_compare_fail (&error);
   /* Baseline: the first setup at this speed; one setup at several speeds: its first speed. */
   int baseline = a->n_setups > 1 ? r - s : 0;
-  st->runs[r] = (MmmCliCompareRun){ st->names[r], &st->kpis[r],
-                                     is_sidecar ? &st->sidecar[r] : NULL, baseline };
+  st->runs[r] = (MmmCliCompareRun){ st->names[r], &st->kpis[r], is_sidecar ? &st->sidecar[r] : NULL,
+                                    baseline };
   st->n_runs++;
   return 0;
 }

@@ -20,7 +20,8 @@ mmm_cli_csv_slurp (const char *path, char **text, size_t *length, MmmError *erro
 }
 
 /* A growable array of cell pointers. */
-typedef struct {
+typedef struct
+{
   char **items;
   size_t n, capacity;
 } MmmCliCsvCells;
@@ -96,7 +97,7 @@ static int
 mmm_cli_csv_blank (const char *start, const char *end)
 {
   for (const char *p = start; p < end; p++)
-    if (!isspace ((unsigned char) *p))
+    if (!isspace ((unsigned char)*p))
       return 0;
   return 1;
 }
@@ -123,7 +124,7 @@ mmm_cli_csv_read (const char *path, MmmCliCsv *csv, MmmError *error)
   char *text_end = text + length;
   while (p < text_end && status == MMM_OK)
     {
-      char *eol = memchr (p, '\n', (size_t) (text_end - p));
+      char *eol = memchr (p, '\n', (size_t)(text_end - p));
       char *next = eol != NULL ? eol + 1 : text_end;
       char *end = eol != NULL ? eol : text_end;
       if (end > p && end[-1] == '\r')
@@ -148,7 +149,7 @@ mmm_cli_csv_read (const char *path, MmmCliCsv *csv, MmmError *error)
                                     n_columns);
           else
             {
-              if ((size_t) n_rows == row_capacity)
+              if ((size_t)n_rows == row_capacity)
                 {
                   row_capacity = row_capacity ? 2 * row_capacity : 256;
                   int *grown = realloc (row_line, row_capacity * sizeof *grown);
@@ -165,8 +166,7 @@ mmm_cli_csv_read (const char *path, MmmCliCsv *csv, MmmError *error)
       p = next;
     }
   if (status == MMM_OK && n_columns < 0)
-    status = mmm_error_set (error, MMM_ERROR_MISSING, path, 0, 0, NULL,
-                            "empty: no header line");
+    status = mmm_error_set (error, MMM_ERROR_MISSING, path, 0, 0, NULL, "empty: no header line");
   if (status != MMM_OK)
     {
       free (cells.items);
@@ -200,10 +200,10 @@ mmm_cli_csv_column (const MmmCliCsv *csv, const char *name)
   for (int i = 0; i < csv->n_columns; i++)
     {
       const char *h = csv->header[i];
-      while (isspace ((unsigned char) *h))
+      while (isspace ((unsigned char)*h))
         h++;
       size_t len = strlen (h);
-      while (len > 0 && isspace ((unsigned char) h[len - 1]))
+      while (len > 0 && isspace ((unsigned char)h[len - 1]))
         len--;
       if (len == strlen (name) && strncmp (h, name, len) == 0)
         return i;
@@ -219,7 +219,7 @@ mmm_cli_csv_parse_double (const char *text, double *value)
   double v = strtod (text, &end);
   if (end == text)
     return 0;
-  while (isspace ((unsigned char) *end))
+  while (isspace ((unsigned char)*end))
     end++;
   if (*end != '\0')
     return 0;

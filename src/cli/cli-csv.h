@@ -11,15 +11,16 @@
 
 #include "mmm-error.h"
 
-typedef struct {
-  char *text;         /* owned: the file's bytes, cut into NUL-terminated cells */
-  int n_columns;      /* cells per record, from the header */
-  int n_rows;         /* records after the header */
-  char **header;      /* owned array of n_columns names (pointing into text) */
-  char **cells;       /* owned array of n_rows * n_columns cells, row-major */
-  int *row_line;      /* owned: the 1-based file line of each record */
-  int header_line;    /* the 1-based file line of the header */
-  const char *name;   /* file name for messages ("-" is standard input) */
+typedef struct
+{
+  char *text;       /* owned: the file's bytes, cut into NUL-terminated cells */
+  int n_columns;    /* cells per record, from the header */
+  int n_rows;       /* records after the header */
+  char **header;    /* owned array of n_columns names (pointing into text) */
+  char **cells;     /* owned array of n_rows * n_columns cells, row-major */
+  int *row_line;    /* owned: the 1-based file line of each record */
+  int header_line;  /* the 1-based file line of the header */
+  const char *name; /* file name for messages ("-" is standard input) */
 } MmmCliCsv;
 
 /* Reads path ("-" for standard input). Every record must have as many cells as
@@ -35,7 +36,7 @@ int mmm_cli_csv_column (const MmmCliCsv *csv, const char *name);
 static inline const char *
 mmm_cli_csv_cell (const MmmCliCsv *csv, int row, int column)
 {
-  return csv->cells[(long) row * csv->n_columns + column];
+  return csv->cells[(long)row * csv->n_columns + column];
 }
 
 /* Parses a numeric cell: a whole number in C syntax, spaces around allowed,

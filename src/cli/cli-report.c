@@ -139,9 +139,8 @@ mmm_cli_report_main (int argc, char **argv)
       MmmReport report = { result, &diagram, date };
       char title[512];
       snprintf (title, sizeof title, "mmm report: %s", result->setup.name);
-      if (mmm_plot_export_pdf_pages (out_path, title, MMM_REPORT_WIDTH_PT,
-                                     MMM_REPORT_HEIGHT_PT, MMM_REPORT_PAGES,
-                                     mmm_report_draw_page_cb, &report, &error)
+      if (mmm_plot_export_pdf_pages (out_path, title, MMM_REPORT_WIDTH_PT, MMM_REPORT_HEIGHT_PT,
+                                     MMM_REPORT_PAGES, mmm_report_draw_page_cb, &report, &error)
           != MMM_OK)
         exit_status = mmm_cli_report_fail (&error);
       else

@@ -95,8 +95,8 @@ mmm_cli_run_print_summary (FILE *out, FILE *warn, const MmmCliRunResult *r)
   if (out != NULL)
     {
       fprintf (out, "%s%s at %.1f km/h: %d x %d points, %ld valid", r->setup->name,
-               r->sidecar != NULL ? " (sidecar)" : "", g->speed_mps * 3.6, g->n_delta,
-               g->n_beta, valid);
+               r->sidecar != NULL ? " (sidecar)" : "", g->speed_mps * 3.6, g->n_delta, g->n_beta,
+               valid);
       if (extrapolated > 0)
         fprintf (out, " (%ld with a tyre input outside its .tir range: extrapolated)",
                  extrapolated);

@@ -83,8 +83,8 @@ mmm_cli_sc_location (FILE *out, const MmmKpiLocation *l, const MmmKpiLocation *r
 static void
 mmm_cli_sc_car_state (FILE *out, const MmmKpiCarState *l, const MmmKpiCarState *r)
 {
-  fprintf (out, "  %-6s %9s %8s %8s %7s   | %9s %8s %8s %7s\n", "", "left Fy N", "SA deg",
-           "Fz N", "IA deg", "right Fy N", "SA deg", "Fz N", "IA deg");
+  fprintf (out, "  %-6s %9s %8s %8s %7s   | %9s %8s %8s %7s\n", "", "left Fy N", "SA deg", "Fz N",
+           "IA deg", "right Fy N", "SA deg", "Fz N", "IA deg");
   const MmmKpiCarState *s[2] = { l, r };
   int n = l->available ? l->n_wheels : r->available ? r->n_wheels : 0;
   for (int i = 0; i < n; i++)
@@ -100,8 +100,8 @@ mmm_cli_sc_car_state (FILE *out, const MmmKpiCarState *l, const MmmKpiCarState *
               continue;
             }
           const MmmKpiWheel *w = &s[k]->wheels[i];
-          fprintf (out, " %9.1f %8.3f %8.1f %7.3f%s", w->fy_n.value, w->sa_deg.value,
-                   w->fz_n.value, w->ia_deg.value, w->lifted ? "*" : "");
+          fprintf (out, " %9.1f %8.3f %8.1f %7.3f%s", w->fy_n.value, w->sa_deg.value, w->fz_n.value,
+                   w->ia_deg.value, w->lifted ? "*" : "");
         }
       fputc ('\n', out);
     }
@@ -132,7 +132,9 @@ mmm_cli_run_print_sidecar_table (FILE *out, const MmmCliRunResult *r)
     fprintf (out, "  n/a (%s)\n", t->reason);
   if (t->pull_available)
     fprintf (out, "  %-36s %14.4f  N·m (%s)\n", "pull: N at delta = beta = 0", t->pull_n_nm,
-             t->pull_n_nm > 0 ? "pulls left" : t->pull_n_nm < 0 ? "pulls right" : "none");
+             t->pull_n_nm > 0   ? "pulls left"
+             : t->pull_n_nm < 0 ? "pulls right"
+                                : "none");
 
   fprintf (out, "\n  %-36s %14s %14s\n", "", "left turns", "right turns");
   mmm_cli_sc_row (out, "tip limit (a wheel lifts)", &sk->tip_limit_left_g, &sk->tip_limit_right_g,
@@ -154,7 +156,8 @@ mmm_cli_run_print_sidecar_table (FILE *out, const MmmCliRunResult *r)
   mmm_cli_sc_location (out, &L->limit, &R->limit, "grip", "balance N");
   const char *by_l = mmm_results_limited_by (g, L), *by_r = mmm_results_limited_by (g, R);
   fprintf (out, "  %-36s %14s %14s\n", "  limited by", by_l ? by_l : "n/a", by_r ? by_r : "n/a");
-  fprintf (out, "  %-36s %14s %14s\n", "  balance", mmm_cli_sc_balance (MMM_KPI_SIDE_LEFT, &L->limit),
+  fprintf (out, "  %-36s %14s %14s\n", "  balance",
+           mmm_cli_sc_balance (MMM_KPI_SIDE_LEFT, &L->limit),
            mmm_cli_sc_balance (MMM_KPI_SIDE_RIGHT, &R->limit));
   mmm_cli_sc_derivatives (out, &L->limit_derivatives, &R->limit_derivatives);
   mmm_cli_sc_single (out, "grip ratio left / right", &sk->grip_ratio_limit, "-");
@@ -164,8 +167,7 @@ mmm_cli_run_print_sidecar_table (FILE *out, const MmmCliRunResult *r)
 
   fprintf (out, "\n4. Max steady state %21s %14s %14s\n", "", "left turns", "right turns");
   mmm_cli_sc_location (out, &L->steady, &R->steady, "Ay", "residual N");
-  mmm_cli_sc_row (out, "yaw rate r", &L->steady_yaw_rate_radps, &R->steady_yaw_rate_radps,
-                  "rad/s");
+  mmm_cli_sc_row (out, "yaw rate r", &L->steady_yaw_rate_radps, &R->steady_yaw_rate_radps, "rad/s");
   mmm_cli_sc_row (out, "radius R", &L->steady_radius_m, &R->steady_radius_m, "m");
   mmm_cli_sc_row (out, "stability index (< 0 stable)", &L->steady_stability_index_per_g,
                   &R->steady_stability_index_per_g, "1/g");

@@ -306,8 +306,8 @@ mmm_cli_run_main (int argc, char **argv)
   if (model->type == MMM_VEHICLE_SIDECAR)
     kpis = sidecar_kpis.left;
 
-  MmmCliRunResult result = { &setup, grid, line, &kpis,
-                             model->type == MMM_VEHICLE_SIDECAR ? &sidecar_kpis : NULL };
+  MmmCliRunResult result
+      = { &setup, grid, line, &kpis, model->type == MMM_VEHICLE_SIDECAR ? &sidecar_kpis : NULL };
   mmm_cli_run_print_table (stdout, &result);
   if (!quiet)
     mmm_cli_run_print_summary (NULL, stderr, &result);

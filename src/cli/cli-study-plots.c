@@ -105,8 +105,10 @@ mmm_cli_study_plot_kpi (const char *dir, const MmmCliStudyResult *r, const char 
       char htitle[300];
       snprintf (htitle, sizeof htitle, "%s%s", title,
                 n_keys > 1 ? (k == 0 ? " (left turns)" : " (right turns)") : "");
-      MmmPlotHeatmap map = { htitle, r->study->name, x_label, sw->parameters[1].label, y_label,
-                             n0, n1, p0->values, sw->parameters[1].values, cells };
+      MmmPlotHeatmap map = {
+        htitle,     r->study->name,           x_label, sw->parameters[1].label, y_label, n0, n1,
+        p0->values, sw->parameters[1].values, cells
+      };
       snprintf (path, sizeof path, "%s/heatmap_%s%s.png", dir, name,
                 n_keys > 1 ? (k == 0 ? "_left" : "_right") : "");
       if (mmm_plot_heatmap_export_png (&map, style, path, MMM_CLI_STUDY_PLOT_WIDTH,
@@ -123,8 +125,8 @@ mmm_cli_study_plot_kpi (const char *dir, const MmmCliStudyResult *r, const char 
 
 /* The stability index and the N–Ay diagram of every variant that ran. */
 static int
-mmm_cli_study_plot_overlays (const char *dir, const MmmCliStudyResult *r,
-                             const MmmPlotStyle *style, FILE *out)
+mmm_cli_study_plot_overlays (const char *dir, const MmmCliStudyResult *r, const MmmPlotStyle *style,
+                             FILE *out)
 {
   MmmPlotRun *runs = calloc ((size_t)r->n_variants, sizeof *runs);
   if (runs == NULL)

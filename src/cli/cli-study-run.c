@@ -98,9 +98,8 @@ mmm_cli_study_worker (void *data)
 }
 
 int
-mmm_cli_study_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_threads,
-                   bool keep_runs, MmmCliStudyProgressFunc progress, void *progress_data,
-                   MmmCliStudyResult *result)
+mmm_cli_study_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_threads, bool keep_runs,
+                   MmmCliStudyProgressFunc progress, void *progress_data, MmmCliStudyResult *result)
 {
   memset (result, 0, sizeof *result);
   result->study = study;

@@ -126,8 +126,8 @@ mmm_cli_study_sweep (const MmmStudy *study, const MmmStudySweep *sweep, const ch
   for (int v = 0; v < result.n_variants; v++)
     if (!result.variants[v].ok)
       {
-        fprintf (stderr, "mmm-cli study: variant %d (%s): %s\n", v + 1,
-                 result.variants[v].run_name, result.variants[v].error);
+        fprintf (stderr, "mmm-cli study: variant %d (%s): %s\n", v + 1, result.variants[v].run_name,
+                 result.variants[v].error);
         status = 1;
       }
   mmm_cli_study_print (stdout, &result);
@@ -183,8 +183,7 @@ mmm_cli_study_main (int argc, char **argv)
         }
       else if (a[0] == '-' || study_path != NULL)
         {
-          fprintf (stderr, "mmm-cli study: unexpected argument '%s'\n\n%s", a,
-                   mmm_cli_study_help);
+          fprintf (stderr, "mmm-cli study: unexpected argument '%s'\n\n%s", a, mmm_cli_study_help);
           return 2;
         }
       else

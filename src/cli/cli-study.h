@@ -21,11 +21,11 @@
 
 typedef struct
 {
-  bool ok;                  /* ran; otherwise error says why */
+  bool ok; /* ran; otherwise error says why */
   char error[1024];
   int n_items;
-  MmmKpiItem *items;        /* MMM_CLI_STUDY_MAX_ITEMS, owned */
-  MmmPlotRun run;           /* for the overlays (mmm_plot_run_from_results), owned */
+  MmmKpiItem *items; /* MMM_CLI_STUDY_MAX_ITEMS, owned */
+  MmmPlotRun run;    /* for the overlays (mmm_plot_run_from_results), owned */
   char run_name[160];
 } MmmCliStudyVariant;
 

@@ -219,7 +219,11 @@ mmm_cli_tyre_info (int argc, char **argv)
 
 /* ---- tyre eval ---------------------------------------------------------- */
 
-enum { MMM_CLI_N_INPUTS = 7, MMM_CLI_N_OUTPUTS = 11 };
+enum
+{
+  MMM_CLI_N_INPUTS = 7,
+  MMM_CLI_N_OUTPUTS = 11
+};
 
 static const char *const mmm_cli_input_names[MMM_CLI_N_INPUTS]
     = { "Fz", "kappa", "alpha_rad", "gamma_rad", "Vx", "P", "phit" };
@@ -345,15 +349,20 @@ mmm_cli_tyre_eval (int argc, char **argv)
         }
       if (status != 0)
         break;
-      MmmMf61Input in = { .fz_n = v[0], .kappa = v[1], .alpha_rad = v[2], .gamma_rad = v[3],
-                          .vx_mps = v[4], .pressure_pa = v[5], .phit_per_m = v[6] };
+      MmmMf61Input in = { .fz_n = v[0],
+                          .kappa = v[1],
+                          .alpha_rad = v[2],
+                          .gamma_rad = v[3],
+                          .vx_mps = v[4],
+                          .pressure_pa = v[5],
+                          .phit_per_m = v[6] };
       MmmMf61Output o;
       mmm_mf61_eval (&tyre, &in, &options, &o);
-      if (o.flags & ~(unsigned) MMM_MF61_TURN_SLIP_IGNORED)
+      if (o.flags & ~(unsigned)MMM_MF61_TURN_SLIP_IGNORED)
         n_flagged++;
       if (o.flags & MMM_MF61_TURN_SLIP_IGNORED)
         n_turn_slip++;
-      mmm_cli_output_values (&o, results + (size_t) r * MMM_CLI_N_OUTPUTS);
+      mmm_cli_output_values (&o, results + (size_t)r * MMM_CLI_N_OUTPUTS);
     }
 
   FILE *out = NULL;
@@ -375,7 +384,7 @@ mmm_cli_tyre_eval (int argc, char **argv)
       fputc ('\n', out);
       for (int r = 0; r < csv.n_rows; r++)
         {
-          const double *res = results + (size_t) r * MMM_CLI_N_OUTPUTS;
+          const double *res = results + (size_t)r * MMM_CLI_N_OUTPUTS;
           for (int c = 0; c < csv.n_columns; c++)
             {
               if (c > 0)
@@ -400,8 +409,10 @@ mmm_cli_tyre_eval (int argc, char **argv)
                  csv.n_rows, tir,
                  options.use_limits ? "clamped" : "evaluated as given; --limits clamps them");
       if (n_turn_slip > 0)
-        fprintf (stderr, "mmm-cli: %ld of %d rows have phit != 0: turn slip is not modelled, "
-                 "evaluated with phit = 0\n", n_turn_slip, csv.n_rows);
+        fprintf (stderr,
+                 "mmm-cli: %ld of %d rows have phit != 0: turn slip is not modelled, "
+                 "evaluated with phit = 0\n",
+                 n_turn_slip, csv.n_rows);
     }
   free (results);
   mmm_cli_csv_clear (&csv);
@@ -590,7 +601,7 @@ mmm_cli_tyre_curve (int argc, char **argv)
       if (written != 0)
         return 1;
     }
-  if (flags & ~(unsigned) MMM_MF61_TURN_SLIP_IGNORED)
+  if (flags & ~(unsigned)MMM_MF61_TURN_SLIP_IGNORED)
     fprintf (stderr, "mmm-cli: some points lie outside the ranges of %s (%s)\n", tir,
              options.use_limits ? "clamped" : "evaluated as given; --limits clamps them");
   return 0;

@@ -47,8 +47,8 @@ mmm_plot_heatmap_gap (const double *v, int n)
 }
 
 void
-mmm_plot_draw_heatmap (const MmmPlotHeatmap *map, const MmmPlotStyle *style, cairo_t *cr,
-                       int width, int height)
+mmm_plot_draw_heatmap (const MmmPlotHeatmap *map, const MmmPlotStyle *style, cairo_t *cr, int width,
+                       int height)
 {
   MmmPlotStyle storage;
   MmmPlotCanvas c;
@@ -66,11 +66,11 @@ mmm_plot_draw_heatmap (const MmmPlotHeatmap *map, const MmmPlotStyle *style, cai
   double pt = mmm_plot_canvas_pt (&c, 1);
   double left = 90 * pt, right = width - 130 * pt, top = 70 * pt, bottom = height - 70 * pt;
   if (map->title != NULL)
-    mmm_plot_canvas_text (&c, map->title, false, st->title_font_pt, true, width / 2.0, 14 * pt,
-                          0.5, 0, st->foreground, false);
+    mmm_plot_canvas_text (&c, map->title, false, st->title_font_pt, true, width / 2.0, 14 * pt, 0.5,
+                          0, st->foreground, false);
   if (map->subtitle != NULL)
-    mmm_plot_canvas_text (&c, map->subtitle, false, st->tick_font_pt, false, width / 2.0,
-                          40 * pt, 0.5, 0, st->foreground, false);
+    mmm_plot_canvas_text (&c, map->subtitle, false, st->tick_font_pt, false, width / 2.0, 40 * pt,
+                          0.5, 0, st->foreground, false);
   if (map->nx < 1 || map->ny < 1 || right <= left || bottom <= top)
     {
       mmm_plot_canvas_clear (&c);
@@ -95,10 +95,11 @@ mmm_plot_draw_heatmap (const MmmPlotHeatmap *map, const MmmPlotStyle *style, cai
         else
           snprintf (text, sizeof text, "n/a");
         /* Dark text on the light end of the scale, light on the dark end. */
-        MmmPlotRgb ink = isfinite (v) && t > 0.6 ? (MmmPlotRgb){ 0, 0, 0 } : (MmmPlotRgb){ 1, 1, 1 };
+        MmmPlotRgb ink
+            = isfinite (v) && t > 0.6 ? (MmmPlotRgb){ 0, 0, 0 } : (MmmPlotRgb){ 1, 1, 1 };
         if (cw > 30 * pt && ch > 14 * pt)
-          mmm_plot_canvas_text (&c, text, false, st->tick_font_pt, false, x0 + cw / 2,
-                                y0 + ch / 2, 0.5, 0.5, ink, false);
+          mmm_plot_canvas_text (&c, text, false, st->tick_font_pt, false, x0 + cw / 2, y0 + ch / 2,
+                                0.5, 0.5, ink, false);
       }
   mmm_plot_canvas_rgb (&c, st->foreground, 1);
   mmm_plot_canvas_line (&c, 1, MMM_PLOT_DASH_SOLID);
@@ -107,23 +108,21 @@ mmm_plot_draw_heatmap (const MmmPlotHeatmap *map, const MmmPlotStyle *style, cai
 
   /* Tick labels at the cell centres, thinned to fit. */
   int every_x = (int)ceil (50 * pt / cw), every_y = (int)ceil (18 * pt / ch);
-  for (int i = 0; i < map->nx; i += every_x > 1 ? every_x : 1)
+  for (int i = 0; i<map->nx; i += every_x> 1 ? every_x : 1)
     {
-      mmm_plot_format_tick (map->x[i], mmm_plot_heatmap_gap (map->x, map->nx), text,
-                            sizeof text);
+      mmm_plot_format_tick (map->x[i], mmm_plot_heatmap_gap (map->x, map->nx), text, sizeof text);
       mmm_plot_canvas_text (&c, text, false, st->tick_font_pt, false, left + (i + 0.5) * cw,
                             bottom + 6 * pt, 0.5, 0, st->foreground, false);
     }
-  for (int j = 0; j < map->ny; j += every_y > 1 ? every_y : 1)
+  for (int j = 0; j<map->ny; j += every_y> 1 ? every_y : 1)
     {
-      mmm_plot_format_tick (map->y[j], mmm_plot_heatmap_gap (map->y, map->ny), text,
-                            sizeof text);
+      mmm_plot_format_tick (map->y[j], mmm_plot_heatmap_gap (map->y, map->ny), text, sizeof text);
       mmm_plot_canvas_text (&c, text, false, st->tick_font_pt, false, left - 6 * pt,
                             bottom - (j + 0.5) * ch, 1, 0.5, st->foreground, false);
     }
   if (map->x_label != NULL)
-    mmm_plot_canvas_text (&c, map->x_label, false, st->label_font_pt, false,
-                          (left + right) / 2, bottom + 30 * pt, 0.5, 0, st->foreground, false);
+    mmm_plot_canvas_text (&c, map->x_label, false, st->label_font_pt, false, (left + right) / 2,
+                          bottom + 30 * pt, 0.5, 0, st->foreground, false);
   if (map->y_label != NULL)
     {
       cairo_save (cr);
@@ -146,27 +145,27 @@ mmm_plot_draw_heatmap (const MmmPlotHeatmap *map, const MmmPlotStyle *style, cai
   if (isfinite (lo))
     {
       mmm_plot_format_fixed (lo, decimals, text, sizeof text);
-      mmm_plot_canvas_text (&c, text, false, st->tick_font_pt, false, bx + bw + 4 * pt, bottom,
-                            0, 0.5, st->foreground, false);
-      mmm_plot_format_fixed (hi, decimals, text, sizeof text);
-      mmm_plot_canvas_text (&c, text, false, st->tick_font_pt, false, bx + bw + 4 * pt, top, 0,
+      mmm_plot_canvas_text (&c, text, false, st->tick_font_pt, false, bx + bw + 4 * pt, bottom, 0,
                             0.5, st->foreground, false);
+      mmm_plot_format_fixed (hi, decimals, text, sizeof text);
+      mmm_plot_canvas_text (&c, text, false, st->tick_font_pt, false, bx + bw + 4 * pt, top, 0, 0.5,
+                            st->foreground, false);
     }
   if (map->value_label != NULL)
     {
       cairo_save (cr);
       cairo_translate (cr, bx + bw + 60 * pt, (top + bottom) / 2);
       cairo_rotate (cr, -M_PI / 2);
-      mmm_plot_canvas_text (&c, map->value_label, false, st->label_font_pt, false, 0, 0, 0.5,
-                            0.5, st->foreground, false);
+      mmm_plot_canvas_text (&c, map->value_label, false, st->label_font_pt, false, 0, 0, 0.5, 0.5,
+                            st->foreground, false);
       cairo_restore (cr);
     }
   mmm_plot_canvas_clear (&c);
 }
 
 MmmStatus
-mmm_plot_heatmap_export_png (const MmmPlotHeatmap *map, const MmmPlotStyle *style,
-                             const char *path, int width, int height, MmmError *error)
+mmm_plot_heatmap_export_png (const MmmPlotHeatmap *map, const MmmPlotStyle *style, const char *path,
+                             int width, int height, MmmError *error)
 {
   cairo_surface_t *surface = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, width, height);
   cairo_t *cr = cairo_create (surface);

@@ -146,9 +146,8 @@ mmm_plot_colourbar_stripe (const MmmPlotRun *run, bool delta, int i, double lo, 
   double v = delta ? mmm_plot_run_delta (run, i) : mmm_plot_run_beta (run, i);
   double v_prev
       = i > 0 ? (delta ? mmm_plot_run_delta (run, i - 1) : mmm_plot_run_beta (run, i - 1)) : lo;
-  double v_next = i < n - 1
-                      ? (delta ? mmm_plot_run_delta (run, i + 1) : mmm_plot_run_beta (run, i + 1))
-                      : hi;
+  double v_next
+      = i < n - 1 ? (delta ? mmm_plot_run_delta (run, i + 1) : mmm_plot_run_beta (run, i + 1)) : hi;
   if (!isfinite (v))
     return false;
   double a0 = i > 0 ? 0.5 * (v_prev + v) : lo;
@@ -218,8 +217,8 @@ mmm_plot_colourbar_draw_horizontal (MmmPlotCanvas *c, MmmPlotRect rect, const ch
   cairo_t *cr = c->cr;
   double s = c->s;
   cairo_save (cr);
-  mmm_plot_canvas_text (c, title, true, c->style->tick_font_pt, true, rect.x, rect.y - 4.0 * s,
-                        0.0, 1.0, c->style->foreground, false);
+  mmm_plot_canvas_text (c, title, true, c->style->tick_font_pt, true, rect.x, rect.y - 4.0 * s, 0.0,
+                        1.0, c->style->foreground, false);
   for (int i = 0; i < n; i++)
     {
       double f0, f1;

@@ -242,8 +242,8 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
         {
           const MmmPlotRun *run = &d->runs[r];
           MmmPlotRunStyle rs = mmm_plot_diagram_run_style (d, r);
-          const char *name = run->name ? run->name
-                                       : (run->setup_name ? run->setup_name : t->legend_run);
+          const char *name
+              = run->name ? run->name : (run->setup_name ? run->setup_name : t->legend_run);
           char *esc = g_markup_escape_text (name, -1);
           snprintf (texts[n], sizeof texts[n], "%s", esc);
           g_free (esc);
@@ -281,8 +281,7 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
       for (int st = MMM_PLOT_NODE_VALID + 1; st < MMM_PLOT_NODE_STATUS_COUNT; st++)
         if (counts[st] > 0)
           {
-            snprintf (texts[n], sizeof texts[n], "%s (%ld)", t->status_names[st],
-                      counts[st]);
+            snprintf (texts[n], sizeof texts[n], "%s (%ld)", t->status_names[st], counts[st]);
             items[n] = (MmmPlotLegendItem){
               MMM_PLOT_SWATCH_MARK,         texts[n], c->style->invalid, 0, 6.0, 1.0,
               mmm_plot_mmd_status_mark (st)

@@ -10,7 +10,6 @@
 #include "mmm-plot-legend.h"
 #include "mmm-plot-mmd-private.h"
 
-
 /* Shapes, so markers differ in shape as well as position. */
 static const MmmPlotMark mmm_plot_kpi_marks[MMM_PLOT_KPI_COUNT] = {
   MMM_PLOT_MARK_CIRCLE,      MMM_PLOT_MARK_DIAMOND,       MMM_PLOT_MARK_SQUARE,
@@ -23,7 +22,6 @@ static const MmmPlotMark mmm_plot_status_marks[MMM_PLOT_NODE_STATUS_COUNT] = {
   MMM_PLOT_MARK_PLUS,
   MMM_PLOT_MARK_TRIANGLE_UP,
 };
-
 
 const char *
 mmm_plot_kpi_name (MmmPlotKpi kpi)
@@ -310,9 +308,9 @@ mmm_plot_draw_mmd_frame (const MmmPlotDiagram *d, const MmmPlotView *view,
   for (int r = 1; r < n_runs; r++)
     same_speed = same_speed && fabs (d->runs[r].speed_mps - run0->speed_mps) < 1e-6;
   if (run0 && same_speed && isfinite (run0->speed_mps))
-    snprintf (detail, sizeof detail, "%.0f %s%s%s · %s%s%s", run0->speed_mps * 3.6,
-              t->speed_unit, run0->date ? " · " : "", run0->date ? run0->date : "",
-              t->mmd_subtitle, n_runs > 1 ? " · " : "", n_runs > 1 ? t->overlay : "");
+    snprintf (detail, sizeof detail, "%.0f %s%s%s · %s%s%s", run0->speed_mps * 3.6, t->speed_unit,
+              run0->date ? " · " : "", run0->date ? run0->date : "", t->mmd_subtitle,
+              n_runs > 1 ? " · " : "", n_runs > 1 ? t->overlay : "");
   else
     snprintf (detail, sizeof detail, "%d %s · %s", n_runs, t->runs, t->mmd_subtitle);
   mmm_plot_axes_draw_title (&c, &v, title, run0 ? detail : NULL);
@@ -326,18 +324,18 @@ mmm_plot_draw_mmd_frame (const MmmPlotDiagram *d, const MmmPlotView *view,
         {
           /* Side by side under the x axis, each half the plot's width. */
           double gap = 18.0 * s, w = 0.5 * (v.area.width - gap);
-          MmmPlotRect bar = { v.area.x,
-                              v.area.y + v.area.height
-                                  + (MMM_PLOT_LAYOUT_COMPACT_BARS_TOP_PT + 16.0) * s,
-                              w, 9.0 * s };
+          MmmPlotRect bar
+              = { v.area.x,
+                  v.area.y + v.area.height + (MMM_PLOT_LAYOUT_COMPACT_BARS_TOP_PT + 16.0) * s, w,
+                  9.0 * s };
           mmm_plot_colourbar_draw_horizontal (&c, bar, t->colourbar_delta, run0, true);
           bar.x += w + gap;
           mmm_plot_colourbar_draw_horizontal (&c, bar, t->colourbar_beta, run0, false);
         }
       else
         {
-          double x = v.area.x + v.area.width + (k > 0.0 ? MMM_PLOT_LAYOUT_Y2_PT * s : 0.0)
-                     + 14.0 * s;
+          double x
+              = v.area.x + v.area.width + (k > 0.0 ? MMM_PLOT_LAYOUT_Y2_PT * s : 0.0) + 14.0 * s;
           MmmPlotRect bar = { x, v.area.y + 24.0 * s, 13.0 * s, v.area.height - 24.0 * s };
           mmm_plot_colourbar_draw (&c, bar, t->colourbar_delta, run0, true);
           bar.x += MMM_PLOT_LAYOUT_COLOURBAR_PT * s;

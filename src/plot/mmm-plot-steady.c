@@ -142,8 +142,8 @@ mmm_plot_steady_autoscale (MmmPlotKind kind, const MmmPlotDiagram *d, MmmPlotVie
       return;
     }
   /* The scale does not depend on the texts. */
-  MmmPlotXy xy = mmm_plot_steady_xy (kind, d, &ss, mmm_plot_strings_english (), title, detail,
-                                     sizeof title);
+  MmmPlotXy xy
+      = mmm_plot_steady_xy (kind, d, &ss, mmm_plot_strings_english (), title, detail, sizeof title);
   mmm_plot_xy_autoscale (&xy, view);
   mmm_plot_steady_series_clear (&ss);
 }
@@ -160,8 +160,7 @@ mmm_plot_draw_steady (MmmPlotKind kind, const MmmPlotDiagram *d, const MmmPlotVi
   char title[256], detail[256];
   if (!mmm_plot_steady_kind_ok (kind) || !mmm_plot_steady_series_init (&ss, kind, d))
     kind = MMM_PLOT_KIND_SI, ss = (MmmPlotSteadySeries){ 0 };
-  MmmPlotXy xy = mmm_plot_steady_xy (kind, d, &ss, &c.style->strings, title, detail,
-                                     sizeof title);
+  MmmPlotXy xy = mmm_plot_steady_xy (kind, d, &ss, &c.style->strings, title, detail, sizeof title);
   mmm_plot_xy_draw (&c, &v, &xy, width, height);
   mmm_plot_steady_series_clear (&ss);
   mmm_plot_canvas_clear (&c);

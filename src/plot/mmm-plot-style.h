@@ -25,35 +25,35 @@ typedef enum
 typedef struct
 {
   /* N–Ay diagram */
-  const char *mmd_title;            /* "Yaw moment diagram"; " — <setup>" is appended */
-  const char *mmd_x_label;          /* markup */
-  const char *mmd_y_label;          /* markup */
-  const char *mmd_y2_label;         /* markup: the C_N axis */
-  const char *mmd_subtitle;         /* "constant speed, free rolling", after the speed */
-  const char *overlay;              /* "overlay", appended when runs are overlaid */
-  const char *runs;                 /* "runs", after their count when speeds differ */
-  const char *speed_unit;           /* "km/h" */
-  const char *colourbar_delta;      /* "δ (°)" */
-  const char *colourbar_beta;       /* "β (°)" */
-  const char *legend_iso_delta;     /* "iso-δ (steer)" */
-  const char *legend_iso_beta;      /* "iso-β (body slip)" */
+  const char *mmd_title;               /* "Yaw moment diagram"; " — <setup>" is appended */
+  const char *mmd_x_label;             /* markup */
+  const char *mmd_y_label;             /* markup */
+  const char *mmd_y2_label;            /* markup: the C_N axis */
+  const char *mmd_subtitle;            /* "constant speed, free rolling", after the speed */
+  const char *overlay;                 /* "overlay", appended when runs are overlaid */
+  const char *runs;                    /* "runs", after their count when speeds differ */
+  const char *speed_unit;              /* "km/h" */
+  const char *colourbar_delta;         /* "δ (°)" */
+  const char *colourbar_beta;          /* "β (°)" */
+  const char *legend_iso_delta;        /* "iso-δ (steer)" */
+  const char *legend_iso_beta;         /* "iso-β (body slip)" */
   const char *legend_iso_beta_lighter; /* overlays: "iso-β (body slip), lighter" */
-  const char *legend_bold_every;    /* "bold every", before the step in degrees */
-  const char *legend_steady_state;  /* markup: "<i>N</i> = 0: steady state" */
-  const char *legend_run;           /* a run without a name */
+  const char *legend_bold_every;       /* "bold every", before the step in degrees */
+  const char *legend_steady_state;     /* markup: "<i>N</i> = 0: steady state" */
+  const char *legend_run;              /* a run without a name */
   const char *status_names[MMM_PLOT_NODE_STATUS_COUNT]; /* "valid", "not converged", ... */
   const char *kpi_names[MMM_PLOT_KPI_COUNT];            /* "Origin", "Limit", ... */
-  const char *mmd_empty;            /* "No valid points to plot" */
-  const char *mmd_empty_one_point;  /* why: a single converged point */
-  const char *mmd_empty_no_point;   /* why: none converged */
+  const char *mmd_empty;                                /* "No valid points to plot" */
+  const char *mmd_empty_one_point;                      /* why: a single converged point */
+  const char *mmd_empty_no_point;                       /* why: none converged */
 
   /* Steady-state plots, indexed SI, steer δ, body slip β */
-  const char *steady_titles[3];     /* "Stability index vs steady-state Ay" ... */
-  const char *steady_y_labels[3];   /* markup */
-  const char *steady_x_label;       /* markup */
-  const char *steady_subtitle;      /* "steady state (N = 0)", after the speed */
+  const char *steady_titles[3];   /* "Stability index vs steady-state Ay" ... */
+  const char *steady_y_labels[3]; /* markup */
+  const char *steady_x_label;     /* markup */
+  const char *steady_subtitle;    /* "steady state (N = 0)", after the speed */
   const char *si_negative_is_stable;
-  const char *si_unstable;          /* shading label "unstable (SI > 0)" */
+  const char *si_unstable; /* shading label "unstable (SI > 0)" */
   const char *si_stable;
   const char *steady_empty;
   const char *steady_empty_detail;

@@ -162,8 +162,9 @@ mmm_plot_xy_draw (MmmPlotCanvas *c, const MmmPlotView *v, const MmmPlotXy *xy, i
     }
   if (drawable == 0)
     {
-      mmm_plot_axes_draw_message (c, v, xy->empty_message ? xy->empty_message : st->strings.nothing_to_plot,
-                                  xy->empty_detail);
+      mmm_plot_axes_draw_message (
+          c, v, xy->empty_message ? xy->empty_message : st->strings.nothing_to_plot,
+          xy->empty_detail);
       cairo_restore (cr);
       return;
     }

@@ -166,12 +166,13 @@ mmm_test_load_balance (const MmmTirParams *tyres[3])
           mx += fz * (sc->wheel_x_m[w] - ms.cg_x_m);
         }
       err_sum = fmax (err_sum, fabs (sum - (m * G + down)));
-      err_y = fmax (err_y, fabs (my - (-m * pt->ay_mps2 * ms.cg_h_m + down * (p->cp_y_m - ms.cg_y_m))));
+      err_y = fmax (err_y,
+                    fabs (my - (-m * pt->ay_mps2 * ms.cg_h_m + down * (p->cp_y_m - ms.cg_y_m))));
       err_x = fmax (err_x, fabs (mx - down * (p->cp_x_m - ms.cg_x_m)));
       checked++;
     }
-  printf ("load balance: %d points (%d tipped over), errors %.3g N, %.3g N·m, %.3g N·m\n",
-          checked, tipped, err_sum, err_y, err_x);
+  printf ("load balance: %d points (%d tipped over), errors %.3g N, %.3g N·m, %.3g N·m\n", checked,
+          tipped, err_sum, err_y, err_x);
   MMM_CHECK (checked > 100);
   MMM_CHECK (tipped > 0);
   MMM_CHECK (err_sum <= 1e-9 * m * G);

@@ -7,37 +7,37 @@
 #include "mmm-sidecar-model.h"
 
 /* A sidecar on linear tyres: line numbers are counted in the checks below. */
-static const char base[] = "mmm_setup: 1\n"                       /* 1 */
-                           "vehicle:\n"                           /* 2 */
-                           "  type: sidecar\n"                    /* 3 */
-                           "  wheels:\n"                          /* 4 */
-                           "    front:\n"                         /* 5 */
-                           "      x_m: 2.175\n"                   /* 6 */
-                           "      y_m: 0.045\n"                   /* 7 */
+static const char base[] = "mmm_setup: 1\n"     /* 1 */
+                           "vehicle:\n"         /* 2 */
+                           "  type: sidecar\n"  /* 3 */
+                           "  wheels:\n"        /* 4 */
+                           "    front:\n"       /* 5 */
+                           "      x_m: 2.175\n" /* 6 */
+                           "      y_m: 0.045\n" /* 7 */
                            "      tyre: {model: linear, cornering_stiffness_n_per_rad: 30000}\n"
-                           "    rear:\n"                          /* 9 */
-                           "      x_m: 0\n"                       /* 10 */
-                           "      y_m: 0\n"                       /* 11 */
+                           "    rear:\n"    /* 9 */
+                           "      x_m: 0\n" /* 10 */
+                           "      y_m: 0\n" /* 11 */
                            "      tyre: {model: linear, cornering_stiffness_n_per_rad: 50000}\n"
-                           "    side:\n"                          /* 13 */
-                           "      x_m: 1.15\n"                    /* 14 */
-                           "      y_m: 1.15\n"                    /* 15 */
+                           "    side:\n"       /* 13 */
+                           "      x_m: 1.15\n" /* 14 */
+                           "      y_m: 1.15\n" /* 15 */
                            "      tyre: {model: linear, cornering_stiffness_n_per_rad: 30000}\n"
-                           "  masses:\n"                          /* 17 */
-                           "    vehicle_mass_kg: 377\n"           /* 18 */
-                           "    vehicle_cg_x_m: 0.94\n"           /* 19 */
-                           "    vehicle_cg_y_m: 0.25\n"           /* 20 */
-                           "    vehicle_cg_height_m: 0.3\n"       /* 21 */
-                           "    passenger:\n"                     /* 22 */
-                           "      mass_kg: 65\n"                  /* 23 */
-                           "      x_m: 0.6\n"                     /* 24 */
-                           "      rest: {y_m: 0.55, z_m: 0.3}\n"  /* 25 */
-                           "      left_turn: {y_m: 1.0, z_m: 0.25}\n"  /* 26 */
+                           "  masses:\n"                                /* 17 */
+                           "    vehicle_mass_kg: 377\n"                 /* 18 */
+                           "    vehicle_cg_x_m: 0.94\n"                 /* 19 */
+                           "    vehicle_cg_y_m: 0.25\n"                 /* 20 */
+                           "    vehicle_cg_height_m: 0.3\n"             /* 21 */
+                           "    passenger:\n"                           /* 22 */
+                           "      mass_kg: 65\n"                        /* 23 */
+                           "      x_m: 0.6\n"                           /* 24 */
+                           "      rest: {y_m: 0.55, z_m: 0.3}\n"        /* 25 */
+                           "      left_turn: {y_m: 1.0, z_m: 0.25}\n"   /* 26 */
                            "      right_turn: {y_m: -0.1, z_m: 0.45}\n" /* 27 */
-                           "      ay_shift_g: 0.5\n"              /* 28 */
-                           "  chassis: {handlebar_ratio: 1}\n"    /* 29 */
-                           "simulation:\n"                        /* 30 */
-                           "  speed_kph: 95\n"                    /* 31 */
+                           "      ay_shift_g: 0.5\n"                    /* 28 */
+                           "  chassis: {handlebar_ratio: 1}\n"          /* 29 */
+                           "simulation:\n"                              /* 30 */
+                           "  speed_kph: 95\n"                          /* 31 */
                            "  delta_deg: {min: -20, step: 2, max: 20}\n";
 
 /* base with the first line containing match replaced by line. */

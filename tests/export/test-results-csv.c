@@ -67,8 +67,8 @@ test_results_grid (void)
       const char *row1 = strchr (text, '\n') + 1, *row2 = strchr (row1, '\n') + 1;
       MMM_CHECK (test_results_commas (text) == 14);
       MMM_CHECK (test_results_commas (row1) == 14 && test_results_commas (row2) == 14);
-      MMM_CHECK_MSG (strncmp (row1, "1.5,-0.25,9.80665,1,0,0,1,0,0,700,0,0,0,0,0\n", 44) == 0,
-                     "%s", row1);
+      MMM_CHECK_MSG (strncmp (row1, "1.5,-0.25,9.80665,1,0,0,1,0,0,700,0,0,0,0,0\n", 44) == 0, "%s",
+                     row1);
       MMM_CHECK_MSG (strcmp (row2, "1.5,0.25,,,,,0,50,0,0,0,0,0,,0\n") == 0, "%s", row2);
     }
   free (text);
@@ -79,9 +79,17 @@ static void
 test_results_steady_state (void)
 {
   MmmSteadyStatePoint points[1] = { {
-      .delta_deg = 2, .ay_mps2 = NAN, .beta_deg = 0.5, .si_available = true,
-      .stability_index_per_g = NAN, .ay_g = NAN, .radius_available = true, .radius_m = INFINITY,
-      .n_residual_nm = NAN, .dn_dbeta_nm_per_deg = 12.5, .flags = 4,
+      .delta_deg = 2,
+      .ay_mps2 = NAN,
+      .beta_deg = 0.5,
+      .si_available = true,
+      .stability_index_per_g = NAN,
+      .ay_g = NAN,
+      .radius_available = true,
+      .radius_m = INFINITY,
+      .n_residual_nm = NAN,
+      .dn_dbeta_nm_per_deg = 12.5,
+      .flags = 4,
   } };
   MmmSteadyStateLine line = { .n_points = 1, .points = points };
   char *text = test_results_text (NULL, &line);

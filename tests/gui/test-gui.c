@@ -45,7 +45,7 @@ test_count_cb (int *counter)
 static gboolean
 test_timeout_cb (gpointer data)
 {
-  *(gboolean *) data = TRUE;
+  *(gboolean *)data = TRUE;
   return G_SOURCE_REMOVE;
 }
 
@@ -54,7 +54,7 @@ gboolean
 test_wait_for_count (const int *counter, int before, double timeout_s)
 {
   gboolean timed_out = FALSE;
-  guint id = g_timeout_add ((guint) (timeout_s * 1000), test_timeout_cb, &timed_out);
+  guint id = g_timeout_add ((guint)(timeout_s * 1000), test_timeout_cb, &timed_out);
 
   while (*counter <= before && !timed_out)
     g_main_context_iteration (NULL, TRUE);
@@ -68,7 +68,7 @@ test_pump (double seconds)
 {
   gboolean done = FALSE;
 
-  g_timeout_add ((guint) (seconds * 1000), test_timeout_cb, &done);
+  g_timeout_add ((guint)(seconds * 1000), test_timeout_cb, &done);
   while (!done)
     g_main_context_iteration (NULL, TRUE);
 }
@@ -97,14 +97,14 @@ test_difference (cairo_surface_t *a, cairo_surface_t *b)
     return 1.0;
   for (int y = 0; y < h; y++)
     {
-      const guint32 *ra = (const guint32 *) (cairo_image_surface_get_data (a)
-                                             + y * cairo_image_surface_get_stride (a));
-      const guint32 *rb = (const guint32 *) (cairo_image_surface_get_data (b)
-                                             + y * cairo_image_surface_get_stride (b));
+      const guint32 *ra = (const guint32 *)(cairo_image_surface_get_data (a)
+                                            + y * cairo_image_surface_get_stride (a));
+      const guint32 *rb = (const guint32 *)(cairo_image_surface_get_data (b)
+                                            + y * cairo_image_surface_get_stride (b));
       for (int x = 0; x < w; x++)
         differ += ra[x] != rb[x];
     }
-  return (double) differ / ((double) w * h);
+  return (double)differ / ((double)w * h);
 }
 
 void
@@ -143,7 +143,8 @@ test_kpis_match_cli (MmmWindow *window, const char *setup_path)
   const char *argv[] = { cli, "run", setup_path, "--out", dir, "--quiet", NULL };
   int status = -1;
   MmmKpiPanel *kpis = mmm_window_get_kpi_panel (window);
-  static const struct {
+  static const struct
+  {
     const char *section, *json_key, *panel_key;
     int digits;
     const char *unit;
@@ -156,7 +157,7 @@ test_kpis_match_cli (MmmWindow *window, const char *setup_path)
 
   if (cli == NULL)
     return;
-  CHECK (g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
+  CHECK (g_spawn_sync (NULL, (char **)argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
                        NULL, &status, NULL)
              && status == 0,
          "mmm-cli run failed");
@@ -166,7 +167,8 @@ test_kpis_match_cli (MmmWindow *window, const char *setup_path)
       double value = NAN;
       CHECK (test_json_number (json, pairs[i].section, pairs[i].json_key, &value), "%s.%s",
              pairs[i].section, pairs[i].json_key);
-      g_autofree char *expected = g_strdup_printf ("%.*f %s", pairs[i].digits, value, _(pairs[i].unit));
+      g_autofree char *expected
+          = g_strdup_printf ("%.*f %s", pairs[i].digits, value, _ (pairs[i].unit));
       const char *shown = mmm_kpi_panel_get_value_text (kpis, pairs[i].panel_key);
       CHECK (g_strcmp0 (shown, expected) == 0, "%s shows %s, mmm-cli gives %s", pairs[i].panel_key,
              shown, expected);
@@ -188,8 +190,8 @@ test_count_colours (cairo_surface_t *surface, GdkRectangle rect, long *reds, lon
   for (int y = rect.y; y < rect.y + rect.height; y++)
     for (int x = rect.x; x < rect.x + rect.width; x++)
       {
-        guint32 p = ((const guint32 *) (cairo_image_surface_get_data (surface)
-                                        + y * cairo_image_surface_get_stride (surface)))[x];
+        guint32 p = ((const guint32 *)(cairo_image_surface_get_data (surface)
+                                       + y * cairo_image_surface_get_stride (surface)))[x];
         int r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, b = p & 0xff;
         if (r > 150 && r > g + 60 && r > b + 20)
           (*reds)++;
@@ -205,8 +207,8 @@ test_screenshot_shows_diagram (MmmWindow *window, const char *name)
 {
   g_autofree char *path = test_output_path (name);
   g_autoptr (GError) error = NULL;
-  GtkWidget *plot = GTK_WIDGET (mmm_plot_panel_get_area (mmm_window_get_plot_panel (window),
-                                                         MMM_PLOT_KIND_MMD));
+  GtkWidget *plot = GTK_WIDGET (
+      mmm_plot_panel_get_area (mmm_window_get_plot_panel (window), MMM_PLOT_KIND_MMD));
   GdkRectangle rect = { 0 };
   long reds, greens, blues;
 
@@ -236,7 +238,6 @@ test_screenshot_shows_diagram (MmmWindow *window, const char *name)
     }
   cairo_surface_destroy (shot);
 }
-
 
 char *
 test_output_path (const char *name)
@@ -270,7 +271,7 @@ test_report (MmmWindow *window)
          "Export Report disabled with a result");
   CHECK (mmm_result_export_report (mmm_window_get_result (window), path, &error), "%s",
          error != NULL ? error->message : "");
-  if (!g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_SEARCH_PATH | G_SPAWN_STDERR_TO_DEV_NULL,
+  if (!g_spawn_sync (NULL, (char **)argv, NULL, G_SPAWN_SEARCH_PATH | G_SPAWN_STDERR_TO_DEV_NULL,
                      NULL, NULL, &info, NULL, &status, NULL))
     return; /* no pdfinfo here: the export itself was checked */
   const char *pages = info != NULL ? strstr (info, "Pages:") : NULL;
@@ -295,15 +296,15 @@ test_export_json (char *path)
          "JSON is not kpi.json's layout");
   CHECK (strstr (json, ": nan") == NULL && strstr (json, ": -nan") == NULL, "JSON has a bare nan");
   for (const char *p = strchr (json, '\\'); p != NULL; p = strchr (p + 2, '\\'))
-    CHECK (!g_ascii_isdigit (p[1]), "JSON has an octal escape at byte %d", (int) (p - json));
+    CHECK (!g_ascii_isdigit (p[1]), "JSON has an octal escape at byte %d", (int)(p - json));
   if (python == NULL)
     return;
-  const char *argv[] = { python, "-c", "import json,sys; json.load(open(sys.argv[1]))", path,
-                         NULL };
+  const char *argv[]
+      = { python, "-c", "import json,sys; json.load(open(sys.argv[1]))", path, NULL };
   g_autofree char *err = NULL;
   int wait_status = 0;
   g_autoptr (GError) error = NULL;
-  CHECK (g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
+  CHECK (g_spawn_sync (NULL, (char **)argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
                        &err, &wait_status, &error),
          "python3: %s", error != NULL ? error->message : "");
   CHECK (g_spawn_check_wait_status (wait_status, NULL), "JSON does not parse: %s",
@@ -314,9 +315,10 @@ test_export_json (char *path)
 static void
 test_exports (MmmWindow *window)
 {
-  MmmPlotArea *area = mmm_plot_panel_get_area (mmm_window_get_plot_panel (window),
-                                               MMM_PLOT_KIND_MMD);
-  static const struct {
+  MmmPlotArea *area
+      = mmm_plot_panel_get_area (mmm_window_get_plot_panel (window), MMM_PLOT_KIND_MMD);
+  static const struct
+  {
     const char *name;
     MmmPlotFormat format;
   } plots[] = {
@@ -420,7 +422,8 @@ test_close_guard (TestState *state)
   if (dialog != NULL)
     gtk_dialog_response (dialog, GTK_RESPONSE_REJECT);
   test_pump (0.2);
-  CHECK (gtk_widget_in_destruction (GTK_WIDGET (window)) || !gtk_widget_get_visible (GTK_WIDGET (window)),
+  CHECK (gtk_widget_in_destruction (GTK_WIDGET (window))
+             || !gtk_widget_get_visible (GTK_WIDGET (window)),
          "Discard did not close the window");
 }
 
@@ -437,16 +440,15 @@ test_main_scenario (TestState *state, const char *setup_path)
   CHECK (state->failures == 0, "run failed");
   test_pump (0.3);
   test_kpis_match_cli (window, setup_path);
-  CHECK (g_strcmp0 (mmm_status_panel_get_state (mmm_window_get_status_panel (window)), "Done")
-             == 0,
+  CHECK (g_strcmp0 (mmm_status_panel_get_state (mmm_window_get_status_panel (window)), "Done") == 0,
          "status %s", mmm_status_panel_get_state (mmm_window_get_status_panel (window)));
 
   /* 2. The screenshot shows the diagram's gradients in the plot area. */
   test_screenshot_shows_diagram (window, "gui-screenshot.png");
 
   /* 3. Editing an input (the mass spin button) re-runs and changes the plot. */
-  GtkWidget *plot = GTK_WIDGET (mmm_plot_panel_get_area (mmm_window_get_plot_panel (window),
-                                                         MMM_PLOT_KIND_MMD));
+  GtkWidget *plot = GTK_WIDGET (
+      mmm_plot_panel_get_area (mmm_window_get_plot_panel (window), MMM_PLOT_KIND_MMD));
   cairo_surface_t *plot_before = test_render (plot);
   GtkSpinButton *mass = GTK_SPIN_BUTTON (
       mmm_vehicle_panel_get_input (mmm_window_get_vehicle_panel (window), "vehicle.mass.mass_kg"));
@@ -471,8 +473,8 @@ test_main_scenario (TestState *state, const char *setup_path)
   before = state->results;
   gtk_spin_button_set_value (mass, 280.0);
   CHECK (test_wait_for_count (&state->results, before, TEST_TIMEOUT_S), "no re-run");
-  const char *delta = mmm_kpi_panel_get_delta_text (mmm_window_get_kpi_panel (window),
-                                                    "limit.grip");
+  const char *delta
+      = mmm_kpi_panel_get_delta_text (mmm_window_get_kpi_panel (window), "limit.grip");
   CHECK (delta != NULL && g_str_has_prefix (delta, "Δ ") && strcmp (delta, "Δ +0.000") != 0,
          "grip delta '%s'", delta);
 
@@ -501,8 +503,7 @@ test_main_scenario (TestState *state, const char *setup_path)
   test_pump (0.5);
   CHECK (!mmm_runner_get_running (runner), "still running after cancel");
   CHECK (state->results == before, "a cancelled run delivered a result");
-  CHECK (g_strcmp0 (mmm_status_panel_get_state (mmm_window_get_status_panel (window)),
-                    "Cancelled")
+  CHECK (g_strcmp0 (mmm_status_panel_get_state (mmm_window_get_status_panel (window)), "Cancelled")
              == 0,
          "status %s", mmm_status_panel_get_state (mmm_window_get_status_panel (window)));
 
@@ -513,10 +514,10 @@ test_main_scenario (TestState *state, const char *setup_path)
   mmm_document_changed (document);
   GAction *run = g_action_map_lookup_action (G_ACTION_MAP (window), "run");
   CHECK (!g_action_get_enabled (run), "run enabled with an invalid relaxation");
-  CHECK (g_strcmp0 (mmm_status_panel_get_state (mmm_window_get_status_panel (window)),
-                    "Invalid input")
-             == 0,
-         "status %s", mmm_status_panel_get_state (mmm_window_get_status_panel (window)));
+  CHECK (
+      g_strcmp0 (mmm_status_panel_get_state (mmm_window_get_status_panel (window)), "Invalid input")
+          == 0,
+      "status %s", mmm_status_panel_get_state (mmm_window_get_status_panel (window)));
   mmm_window_show_inputs_page (window, MMM_WINDOW_INPUTS_SIMULATION);
   test_pump (0.2);
   g_autofree char *invalid_shot = test_output_path ("gui-screenshot-invalid.png");
@@ -553,15 +554,15 @@ static int
 test_locale_scenario (TestState *state, const char *setup_path)
 {
   g_autoptr (GError) error = NULL;
-  const char *ready = _("Ready");
+  const char *ready = _ ("Ready");
   const char *language = g_getenv ("MMM_TEST_LANGUAGE");
 
   CHECK (strcmp (ready, "Ready") != 0, "\"Ready\" is not translated for %s", language);
-  CHECK (strcmp (_("Roll gradient"), "Roll gradient") != 0, "\"Roll gradient\" is not translated");
+  CHECK (strcmp (_ ("Roll gradient"), "Roll gradient") != 0, "\"Roll gradient\" is not translated");
   /* The plot's texts (MmmPlotStrings) and the core's reasons (MMM_N_) too. */
-  CHECK (strcmp (_("Yaw moment diagram"), "Yaw moment diagram") != 0,
+  CHECK (strcmp (_ ("Yaw moment diagram"), "Yaw moment diagram") != 0,
          "the plot title is not translated");
-  CHECK (strcmp (_("no valid point on the grid"), "no valid point on the grid") != 0,
+  CHECK (strcmp (_ ("no valid point on the grid"), "no valid point on the grid") != 0,
          "a core KPI reason is not translated");
   int before = state->results;
   CHECK (mmm_window_load_file (state->window, setup_path, &error), "%s",
@@ -569,15 +570,15 @@ test_locale_scenario (TestState *state, const char *setup_path)
   CHECK (test_wait_for_count (&state->results, before, TEST_TIMEOUT_S), "no result");
   test_pump (0.3);
   const char *done = mmm_status_panel_get_state (mmm_window_get_status_panel (state->window));
-  CHECK (strcmp (done, "Done") != 0 && strcmp (done, _("Done")) == 0, "status '%s'", done);
+  CHECK (strcmp (done, "Done") != 0 && strcmp (done, _ ("Done")) == 0, "status '%s'", done);
   /* The same numbers as mmm-cli, printed with the locale's decimal separator
    * (the setup file itself is read in the C locale). */
   test_kpis_match_cli (state->window, setup_path);
-  const char *grip = mmm_kpi_panel_get_value_text (mmm_window_get_kpi_panel (state->window),
-                                                   "limit.grip");
+  const char *grip
+      = mmm_kpi_panel_get_value_text (mmm_window_get_kpi_panel (state->window), "limit.grip");
   const char *point = localeconv ()->decimal_point;
-  CHECK (grip != NULL && strstr (grip, point) != NULL, "grip '%s' without the locale's '%s'",
-         grip, point);
+  CHECK (grip != NULL && strstr (grip, point) != NULL, "grip '%s' without the locale's '%s'", grip,
+         point);
   const char *dir = g_getenv ("MMM_TEST_OUTPUT_DIR");
   g_autofree char *name = g_strdup_printf ("gui-screenshot-%s.png", language ? language : "x");
   g_autofree char *path = g_build_filename (dir != NULL ? dir : ".", name, NULL);

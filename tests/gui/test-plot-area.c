@@ -10,17 +10,17 @@
 
 static int failures;
 
-#define CHECK(cond, ...)                                                                 \
-  do                                                                                     \
-    {                                                                                    \
-      if (!(cond))                                                                       \
-        {                                                                                \
-          failures++;                                                                    \
-          g_printerr ("%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);           \
-          g_printerr (__VA_ARGS__);                                                      \
-          g_printerr ("\n");                                                             \
-        }                                                                                \
-    }                                                                                    \
+#define CHECK(cond, ...)                                                                           \
+  do                                                                                               \
+    {                                                                                              \
+      if (!(cond))                                                                                 \
+        {                                                                                          \
+          failures++;                                                                              \
+          g_printerr ("%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);                     \
+          g_printerr (__VA_ARGS__);                                                                \
+          g_printerr ("\n");                                                                       \
+        }                                                                                          \
+    }                                                                                              \
   while (0)
 
 static void
@@ -33,9 +33,9 @@ pump (void)
 static cairo_surface_t *
 render (GtkWidget *widget)
 {
-  cairo_surface_t *s = cairo_image_surface_create (CAIRO_FORMAT_ARGB32,
-                                                   gtk_widget_get_allocated_width (widget),
-                                                   gtk_widget_get_allocated_height (widget));
+  cairo_surface_t *s
+      = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, gtk_widget_get_allocated_width (widget),
+                                    gtk_widget_get_allocated_height (widget));
   cairo_t *cr = cairo_create (s);
   gtk_widget_draw (widget, cr);
   cairo_destroy (cr);
@@ -52,7 +52,7 @@ same (cairo_surface_t *a, cairo_surface_t *b)
   return cairo_image_surface_get_width (a) == cairo_image_surface_get_width (b)
          && h == cairo_image_surface_get_height (b)
          && memcmp (cairo_image_surface_get_data (a), cairo_image_surface_get_data (b),
-                    (size_t) stride * h)
+                    (size_t)stride * h)
                 == 0;
 }
 
@@ -84,8 +84,7 @@ pointer_event (GtkWidget *widget, GdkEventType type, double x, double y)
       event->scroll.y = y;
       event->scroll.direction = GDK_SCROLL_UP;
       break;
-    default:
-      break;
+    default: break;
     }
   return event;
 }

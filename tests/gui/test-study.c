@@ -21,22 +21,23 @@
 
 static int test_failures;
 
-#define CHECK(cond, ...)                                                                 \
-  do                                                                                     \
-    {                                                                                    \
-      if (!(cond))                                                                       \
-        {                                                                                \
-          test_failures++;                                                               \
-          g_printerr ("%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);           \
-          g_printerr (__VA_ARGS__);                                                      \
-          g_printerr ("\n");                                                             \
-        }                                                                                \
-    }                                                                                    \
+#define CHECK(cond, ...)                                                                           \
+  do                                                                                               \
+    {                                                                                              \
+      if (!(cond))                                                                                 \
+        {                                                                                          \
+          test_failures++;                                                                         \
+          g_printerr ("%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);                     \
+          g_printerr (__VA_ARGS__);                                                                \
+          g_printerr ("\n");                                                                       \
+        }                                                                                          \
+    }                                                                                              \
   while (0)
 
-typedef struct {
-  int results;   /* main window "result-changed" */
-  int finished;  /* study window "finished" */
+typedef struct
+{
+  int results;  /* main window "result-changed" */
+  int finished; /* study window "finished" */
   gboolean completed;
 } TestState;
 
@@ -56,7 +57,7 @@ test_finished_cb (MmmStudyWindow *window, gboolean completed, TestState *state)
 static gboolean
 test_timeout_cb (gpointer data)
 {
-  *(gboolean *) data = TRUE;
+  *(gboolean *)data = TRUE;
   return G_SOURCE_REMOVE;
 }
 
@@ -64,7 +65,7 @@ static gboolean
 test_wait_for_count (const int *counter, int before, double timeout_s)
 {
   gboolean timed_out = FALSE;
-  guint id = g_timeout_add ((guint) (timeout_s * 1000), test_timeout_cb, &timed_out);
+  guint id = g_timeout_add ((guint)(timeout_s * 1000), test_timeout_cb, &timed_out);
 
   while (*counter <= before && !timed_out)
     g_main_context_iteration (NULL, TRUE);
@@ -78,7 +79,7 @@ test_pump (double seconds)
 {
   gboolean done = FALSE;
 
-  g_timeout_add ((guint) (seconds * 1000), test_timeout_cb, &done);
+  g_timeout_add ((guint)(seconds * 1000), test_timeout_cb, &done);
   while (!done)
     g_main_context_iteration (NULL, TRUE);
 }
@@ -100,7 +101,7 @@ test_screenshot (GtkWidget *window, const char *name)
 
   CHECK (mmm_screenshot_save (window, path, NULL), "no screenshot %s", path);
   /* And what the X server shows: tree view headers are child windows. */
-  g_autofree char *x_path = g_strdup_printf ("%.*s-x.png", (int) strlen (path) - 4, path);
+  g_autofree char *x_path = g_strdup_printf ("%.*s-x.png", (int)strlen (path) - 4, path);
   GdkWindow *gdk_window = gtk_widget_get_window (window);
   g_autoptr (GdkPixbuf) pixbuf = gdk_pixbuf_get_from_window (
       gdk_window, 0, 0, gdk_window_get_width (gdk_window), gdk_window_get_height (gdk_window));
@@ -126,17 +127,20 @@ test_cli_grip (const char *setup_path, double *grip, int max)
   g_autofree char *dir = g_dir_make_tmp ("mmm-study-XXXXXX", NULL);
   g_autofree char *yaml = g_build_filename (dir, "study.yaml", NULL);
   g_autofree char *csv_path = g_build_filename (dir, "study.csv", NULL);
-  g_autofree char *text = g_strdup_printf (
-      "mmm_study: 1\nsetup: %s\nparameters:\n  - path: " TEST_SHARE "\n"
-      "    range: {min: 40, step: 5, max: 55}\nkpis: [grip_g]\n", setup_path);
+  g_autofree char *text
+      = g_strdup_printf ("mmm_study: 1\nsetup: %s\nparameters:\n  - path: " TEST_SHARE "\n"
+                         "    range: {min: 40, step: 5, max: 55}\nkpis: [grip_g]\n",
+                         setup_path);
   g_autofree char *csv = NULL;
   const char *argv[] = { cli, "study", yaml, "--out", dir, "--no-plots", "--quiet", NULL };
   int status = -1, n = 0;
 
   if (cli == NULL || !g_file_set_contents (yaml, text, -1, NULL))
     return -1;
-  CHECK (g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
-                       NULL, &status, NULL) && status == 0, "mmm-cli study failed");
+  CHECK (g_spawn_sync (NULL, (char **)argv, NULL, G_SPAWN_STDOUT_TO_DEV_NULL, NULL, NULL, NULL,
+                       NULL, &status, NULL)
+             && status == 0,
+         "mmm-cli study failed");
   if (g_file_get_contents (csv_path, &csv, NULL, NULL))
     {
       g_auto (GStrv) lines = g_strsplit (csv, "\n", -1);

@@ -14,9 +14,9 @@ test_plain_paths (const MmmSetup *base)
   MmmError error;
   mmm_setup_copy (&s, base);
   /* Units convert as the reader converts them: 480 N·m/deg and 40 km/h. */
-  MMM_CHECK (mmm_setup_set_by_path (&s, "vehicle.suspension.roll_stiffness_front_nm_per_deg", 500,
-                                    &error)
-             == MMM_OK);
+  MMM_CHECK (
+      mmm_setup_set_by_path (&s, "vehicle.suspension.roll_stiffness_front_nm_per_deg", 500, &error)
+      == MMM_OK);
   MMM_CHECK (s.car.roll_stiffness_front_nm_per_rad == 500 * (180.0 / M_PI));
   MMM_CHECK (mmm_setup_set_by_path (&s, "simulation.speed_kph", 40, &error) == MMM_OK);
   MMM_CHECK (s.simulation.speed_mps == 40 / 3.6);
@@ -31,13 +31,13 @@ test_plain_paths (const MmmSetup *base)
 
   /* Unknown keys name the closest one; sections, text and the other
      vehicle's keys are refused. */
-  MMM_CHECK (mmm_setup_set_by_path (&s, "vehicle.suspension.roll_stiffness_front_nm_per_degg", 1,
-                                    &error)
-             == MMM_ERROR_UNKNOWN_KEY);
-  MMM_CHECK_MSG (strstr (error.message,
-                         "did you mean 'vehicle.suspension.roll_stiffness_front_nm_per_deg'")
-                     != NULL,
-                 "%s", error.message);
+  MMM_CHECK (
+      mmm_setup_set_by_path (&s, "vehicle.suspension.roll_stiffness_front_nm_per_degg", 1, &error)
+      == MMM_ERROR_UNKNOWN_KEY);
+  MMM_CHECK_MSG (
+      strstr (error.message, "did you mean 'vehicle.suspension.roll_stiffness_front_nm_per_deg'")
+          != NULL,
+      "%s", error.message);
   MMM_CHECK (mmm_setup_set_by_path (&s, "vehicle.mass.cg_height", 0.3, &error)
              == MMM_ERROR_UNKNOWN_KEY);
   MMM_CHECK_MSG (strstr (error.message, "cg_height_m") != NULL, "%s", error.message);
@@ -112,10 +112,10 @@ test_study (const char *setup_path, const char *parameter, MmmStudy *study, MmmE
 {
   char text[4096];
   snprintf (text, sizeof text,
-            "mmm_study: 1\n"       /* line 1 */
-            "setup: %s\n"          /* line 2 */
-            "parameters:\n"        /* line 3 */
-            "%s"                   /* from line 4 */
+            "mmm_study: 1\n" /* line 1 */
+            "setup: %s\n"    /* line 2 */
+            "parameters:\n"  /* line 3 */
+            "%s"             /* from line 4 */
             "kpis: [grip_g]\n",
             setup_path, parameter);
   return mmm_study_load_string (text, strlen (text), "test.yaml", ".", study, error);
@@ -131,8 +131,8 @@ test_study_errors (const char *setup_path)
                          "    values: [400, 500]\n",
                          study, &error)
              == MMM_ERROR_UNKNOWN_KEY);
-  MMM_CHECK_MSG (error.line == 4 && strstr (error.message, "did you mean") != NULL,
-                 "line %d: %s", error.line, error.message);
+  MMM_CHECK_MSG (error.line == 4 && strstr (error.message, "did you mean") != NULL, "line %d: %s",
+                 error.line, error.message);
   MMM_CHECK (strcmp (error.file, "test.yaml") == 0);
 
   MMM_CHECK (test_study (setup_path,
@@ -148,14 +148,14 @@ test_study_errors (const char *setup_path)
                          study, &error)
              == MMM_ERROR_RANGE);
   MMM_CHECK (error.line == 5);
-  MMM_CHECK (test_study (setup_path, "  - path: simulation.speed_kph\n    values: []\n", study,
-                         &error)
-             == MMM_ERROR_RANGE);
+  MMM_CHECK (
+      test_study (setup_path, "  - path: simulation.speed_kph\n    values: []\n", study, &error)
+      == MMM_ERROR_RANGE);
   MMM_CHECK_MSG (error.line == 5 && strstr (error.message, "empty") != NULL, "line %d: %s",
                  error.line, error.message);
-  MMM_CHECK (test_study (setup_path, "  - path: simulation.speed_kph\n    valeus: [40]\n", study,
-                         &error)
-             == MMM_ERROR_UNKNOWN_KEY);
+  MMM_CHECK (
+      test_study (setup_path, "  - path: simulation.speed_kph\n    valeus: [40]\n", study, &error)
+      == MMM_ERROR_UNKNOWN_KEY);
   MMM_CHECK_MSG (error.line == 5 && strstr (error.message, "'values'") != NULL, "line %d: %s",
                  error.line, error.message);
   MMM_CHECK (test_study (setup_path,

@@ -112,7 +112,8 @@ test_kpi_names (void)
   MMM_CHECK (strcmp (keys[0], "limit.grip_g") == 0);
   MMM_CHECK (mmm_cli_study_kpi_resolve ("limit.balance_nm", false, keys, &suggestion) == 1);
   MMM_CHECK (mmm_cli_study_kpi_resolve ("grip_g", true, keys, &suggestion) == 2);
-  MMM_CHECK (strcmp (keys[0], "left.limit.grip_g") == 0 && strcmp (keys[1], "right.limit.grip_g") == 0);
+  MMM_CHECK (strcmp (keys[0], "left.limit.grip_g") == 0
+             && strcmp (keys[1], "right.limit.grip_g") == 0);
   MMM_CHECK (mmm_cli_study_kpi_resolve ("right.balance_nm", true, keys, &suggestion) == 1);
   MMM_CHECK (strcmp (keys[0], "right.limit.balance_nm") == 0);
   MMM_CHECK (mmm_cli_study_kpi_resolve ("gripp_g", false, keys, &suggestion) == 0);

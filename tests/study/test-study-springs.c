@@ -80,8 +80,8 @@ test_setup_file (const char *fsae_path)
   *strrchr (dir, '/') = '\0';
   MmmSetup s, back;
   MmmError error;
-  MmmStatus status = mmm_setup_load_string (springs, strlen (springs), "springs.yaml", dir, &s,
-                                            &error);
+  MmmStatus status
+      = mmm_setup_load_string (springs, strlen (springs), "springs.yaml", dir, &s, &error);
   char buf[2048];
   MMM_CHECK_MSG (status == MMM_OK, "%s", mmm_error_format (&error, buf, sizeof buf));
   if (status == MMM_OK)
@@ -111,9 +111,9 @@ test_setup_file (const char *fsae_path)
         {
           MMM_CHECK (back.car.roll_stiffness_rear_nm_per_rad
                      == s.car.roll_stiffness_rear_nm_per_rad);
-          MMM_CHECK (memcmp (&back.car.springs_front, &s.car.springs_front,
-                             sizeof s.car.springs_front)
-                     == 0);
+          MMM_CHECK (
+              memcmp (&back.car.springs_front, &s.car.springs_front, sizeof s.car.springs_front)
+              == 0);
           mmm_setup_clear (&back);
         }
       else

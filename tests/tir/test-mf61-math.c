@@ -5,7 +5,8 @@
 #include "mmm-mf61-math.h"
 #include "mmm-test.h"
 
-typedef struct {
+typedef struct
+{
   const char *name;
   double worst;
   double at;
@@ -82,7 +83,7 @@ main (void)
       mmm_math_note (&exp_rel, fabs (mmm_mf61_exp (x) - exp (x)) / exp (x), x);
       double y = pow (10.0, i * 2e-5); /* 1e-4 ... 1e4 */
       mmm_math_note (&log_abs, fabs (mmm_mf61_log (y) - log (y)), y);
-      double base = 0.01 + (i + 200000) * 2.5e-4; /* 0.01 ... 100 */
+      double base = 0.01 + (i + 200000) * 2.5e-4;        /* 0.01 ... 100 */
       double expo = -1.5 + ((i + 200000) % 3001) * 1e-3; /* -1.5 ... 1.5 */
       double p_ref = pow (base, expo);
       mmm_math_note (&pow_rel, fabs (mmm_mf61_pow (base, expo) - p_ref) / p_ref, base);
@@ -93,9 +94,9 @@ main (void)
   MmmMathError *more[] = { &exp_rel, &log_abs, &pow_rel, &sinpi_abs, &cospi_abs };
   for (size_t i = 0; i < sizeof more / sizeof more[0]; i++)
     printf ("%-16s worst %.3g at %.17g\n", more[i]->name, more[i]->worst, more[i]->at);
-  MMM_CHECK (exp_rel.worst <= 2.3e-16);   /* 1 ulp */
-  MMM_CHECK (log_abs.worst <= 2e-15);     /* a few ulp of |log| <= 9.2 */
-  MMM_CHECK (pow_rel.worst <= 1.4e-15);   /* 6 ulp */
+  MMM_CHECK (exp_rel.worst <= 2.3e-16); /* 1 ulp */
+  MMM_CHECK (log_abs.worst <= 2e-15);   /* a few ulp of |log| <= 9.2 */
+  MMM_CHECK (pow_rel.worst <= 1.4e-15); /* 6 ulp */
   MMM_CHECK (sinpi_abs.worst <= 4.5e-16);
   MMM_CHECK (cospi_abs.worst <= 4.5e-16);
   MMM_CHECK (mmm_mf61_pow (0.0, 0.5) == pow (0.0, 0.5));

@@ -13,12 +13,13 @@
 #define MMM_REF_MAX_LINE 8192
 #define MMM_REF_MAX_COLUMNS 64
 
-typedef struct {
-  const char *name;   /* column in the CSV */
+typedef struct
+{
+  const char *name; /* column in the CSV */
   double rel_tol;
-  double abs_tol;     /* floor, in the column's unit */
-  double max_abs;     /* measured */
-  double max_rel;     /* measured, where |reference| > abs_tol */
+  double abs_tol; /* floor, in the column's unit */
+  double max_abs; /* measured */
+  double max_rel; /* measured, where |reference| > abs_tol */
   int index;
 } MmmRefColumn;
 
@@ -110,7 +111,7 @@ mmm_ref_check_file (const char *dir, const char *stem)
     { "muy", 1e-6, 1e-9, 0, 0, -1 }, { "Kya", 1e-6, 1e-3, 0, 0, -1 },
     { "Kxk", 1e-6, 1e-3, 0, 0, -1 },
   };
-  const int n_cols = (int) (sizeof cols / sizeof cols[0]);
+  const int n_cols = (int)(sizeof cols / sizeof cols[0]);
   static const char *input_names[] = { "Fz", "kappa", "alpha_rad", "gamma_rad", "phit", "Vx", "P" };
   int input_index[7];
 
@@ -147,8 +148,13 @@ mmm_ref_check_file (const char *dir, const char *stem)
       double v[7];
       for (int i = 0; i < 7; i++)
         v[i] = strtod (cells[input_index[i]], NULL);
-      MmmMf61Input in = { .fz_n = v[0], .kappa = v[1], .alpha_rad = v[2], .gamma_rad = v[3],
-                          .phit_per_m = v[4], .vx_mps = v[5], .pressure_pa = v[6] };
+      MmmMf61Input in = { .fz_n = v[0],
+                          .kappa = v[1],
+                          .alpha_rad = v[2],
+                          .gamma_rad = v[3],
+                          .phit_per_m = v[4],
+                          .vx_mps = v[5],
+                          .pressure_pa = v[6] };
       MmmMf61Output out;
       mmm_mf61_eval (&tyre, &in, NULL, &out);
       rows++;

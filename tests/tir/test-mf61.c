@@ -27,8 +27,8 @@ static MmmMf61Output
 mmm_test_eval (const MmmMf61Tyre *tyre, double fz, double kappa, double alpha, double gamma,
                const MmmMf61Options *options)
 {
-  MmmMf61Input in = { .fz_n = fz, .kappa = kappa, .alpha_rad = alpha, .gamma_rad = gamma,
-                      .vx_mps = 15.0 };
+  MmmMf61Input in
+      = { .fz_n = fz, .kappa = kappa, .alpha_rad = alpha, .gamma_rad = gamma, .vx_mps = 15.0 };
   MmmMf61Output out;
   mmm_mf61_eval (tyre, &in, options, &out);
   return out;
@@ -51,8 +51,8 @@ mmm_test_peak_muy (const MmmMf61Tyre *tyre, double fz, double gamma)
 static int
 mmm_test_output_finite (const MmmMf61Output *o)
 {
-  const double v[] = { o->fx_n, o->fy_n, o->mx_nm, o->my_nm, o->mz_nm, o->trail_m,
-                       o->mzr_nm, o->mu_x, o->mu_y, o->kya_n_per_rad, o->kxk_n };
+  const double v[] = { o->fx_n,   o->fy_n, o->mx_nm, o->my_nm,         o->mz_nm, o->trail_m,
+                       o->mzr_nm, o->mu_x, o->mu_y,  o->kya_n_per_rad, o->kxk_n };
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
     if (!isfinite (v[i]))
       return 0;
@@ -63,10 +63,10 @@ mmm_test_output_finite (const MmmMf61Output *o)
 static int
 mmm_test_output_same (const MmmMf61Output *a, const MmmMf61Output *b)
 {
-  const double va[] = { a->fx_n, a->fy_n, a->mx_nm, a->my_nm, a->mz_nm, a->trail_m,
-                        a->mzr_nm, a->mu_x, a->mu_y, a->kya_n_per_rad, a->kxk_n };
-  const double vb[] = { b->fx_n, b->fy_n, b->mx_nm, b->my_nm, b->mz_nm, b->trail_m,
-                        b->mzr_nm, b->mu_x, b->mu_y, b->kya_n_per_rad, b->kxk_n };
+  const double va[] = { a->fx_n,   a->fy_n, a->mx_nm, a->my_nm,         a->mz_nm, a->trail_m,
+                        a->mzr_nm, a->mu_x, a->mu_y,  a->kya_n_per_rad, a->kxk_n };
+  const double vb[] = { b->fx_n,   b->fy_n, b->mx_nm, b->my_nm,         b->mz_nm, b->trail_m,
+                        b->mzr_nm, b->mu_x, b->mu_y,  b->kya_n_per_rad, b->kxk_n };
   return memcmp (va, vb, sizeof va) == 0 && a->flags == b->flags;
 }
 
@@ -108,8 +108,8 @@ mmm_test_scaling (const MmmTirParams *base)
   MmmMf61Output orf = mmm_test_eval (&ref, fz, 0, 0, 0, NULL);
   MMM_CHECK_CLOSE (os.mu_y, 0.7 * orf.mu_y, 1e-14, 0);
   MMM_CHECK_CLOSE (os.kya_n_per_rad, orf.kya_n_per_rad, 1e-14, 0);
-  MMM_CHECK_CLOSE (mmm_test_peak_muy (&scaled, fz, 0), 0.7 * mmm_test_peak_muy (&ref, fz, 0),
-                   2e-4, 0);
+  MMM_CHECK_CLOSE (mmm_test_peak_muy (&scaled, fz, 0), 0.7 * mmm_test_peak_muy (&ref, fz, 0), 2e-4,
+                   0);
   /* Trail: Bt carries LKY/LMUY* (A58), so t/cos'(alpha) at alpha_t is that of the
    * unscaled tyre at alpha_t / 0.7 (kappa = 0: alpha_t,eq = alpha_t). */
   double sht = base->QHZ1 + base->QHZ2 * dfz;
@@ -275,8 +275,9 @@ mmm_test_limits (const MmmMf61Tyre *tyre)
 {
   const MmmTirParams *p = &tyre->params;
   MmmMf61Options lim = { .use_limits = true };
-  MmmMf61Input in = { .fz_n = 700, .kappa = 0.05, .alpha_rad = 0.08, .gamma_rad = 0.02,
-                      .vx_mps = 15, .pressure_pa = 0 };
+  MmmMf61Input in = {
+    .fz_n = 700, .kappa = 0.05, .alpha_rad = 0.08, .gamma_rad = 0.02, .vx_mps = 15, .pressure_pa = 0
+  };
   MmmMf61Output a, b, c;
 
   /* In range: no flags, and limits make no difference at all. */
@@ -307,7 +308,8 @@ mmm_test_limits (const MmmMf61Tyre *tyre)
   MMM_CHECK (a.fy_n == b.fy_n && a.fx_n == b.fx_n);
 
   /* Slip angle, inclination, slip ratio, pressure: one at a time */
-  struct {
+  struct
+  {
     unsigned flag;
     double *field;
     double out_value, clamp_value;
@@ -395,8 +397,10 @@ mmm_test_forces_equal (const MmmMf61Tyre *tyre)
           state = state * 1103515245u + 12345u;
           r[j] = (state >> 8) / 16777216.0;
         }
-      MmmMf61Input in = { .fz_n = -200 + 2600 * r[0], .kappa = (r[1] - 0.5) * 0.8,
-                          .alpha_rad = (r[2] - 0.5) * 0.8, .gamma_rad = (r[3] - 0.5) * 0.2,
+      MmmMf61Input in = { .fz_n = -200 + 2600 * r[0],
+                          .kappa = (r[1] - 0.5) * 0.8,
+                          .alpha_rad = (r[2] - 0.5) * 0.8,
+                          .gamma_rad = (r[3] - 0.5) * 0.2,
                           .vx_mps = i % 50 == 0 ? 0.4 : 2 + 25 * r[4],
                           .pressure_pa = i % 3 == 0 ? 0 : 50000 + 60000 * r[5] };
       const MmmMf61Options *opt = i % 5 == 4 ? NULL : &options[i % 4];
@@ -418,8 +422,8 @@ static void
 mmm_test_defaults (const MmmMf61Tyre *tyre)
 {
   MmmMf61Options defaults = { false, false };
-  MmmMf61Input in = { .fz_n = 900, .kappa = -0.03, .alpha_rad = 0.05, .gamma_rad = -0.01,
-                      .vx_mps = 20 };
+  MmmMf61Input in
+      = { .fz_n = 900, .kappa = -0.03, .alpha_rad = 0.05, .gamma_rad = -0.01, .vx_mps = 20 };
   MmmMf61Output a, b;
   mmm_mf61_eval (tyre, &in, NULL, &a);
   mmm_mf61_eval (tyre, &in, &defaults, &b);

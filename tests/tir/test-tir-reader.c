@@ -7,38 +7,37 @@
 #include "mmm-tir.h"
 
 /* A minimal valid MF6.1 file: the required keys and little else. */
-static const char mmm_minimal_tir[] =
-  "[MDI_HEADER]\n"
-  "FILE_TYPE = 'tir'\n"
-  "[UNITS]\n"
-  "LENGTH = 'meter'\n"
-  "FORCE = 'newton'\n"
-  "ANGLE = 'radians'\n"
-  "MASS = 'kg'\n"
-  "TIME = 'second'\n"
-  "[MODEL]\n"
-  "FITTYP = 61 $Magic Formula 6.1\n"
-  "[DIMENSION]\n"
-  "UNLOADED_RADIUS = 0.2\n"
-  "[OPERATING_CONDITIONS]\n"
-  "NOMPRES = 83000\n"
-  "[INERTIA]\n"
-  "MASS = 4.5\n"
-  "[VERTICAL]\n"
-  "FNOMIN = 700\n"
-  "[LONGITUDINAL_COEFFICIENTS]\n"
-  "PCX1 = 1.6\n"
-  "PDX1 = 1.7\n"
-  "PKX1 = 40\n"
-  "[LATERAL_COEFFICIENTS]\n"
-  "PCY1 = 1.4\n"
-  "PDY1 = 1.6\n"
-  "PKY1 = -30\n"
-  "PKY2 = 1.5\n"
-  "[ALIGNING_COEFFICIENTS]\n"
-  "QBZ1 = 8\n"
-  "QCZ1 = 1.2\n"
-  "QDZ1 = 0.08\n";
+static const char mmm_minimal_tir[] = "[MDI_HEADER]\n"
+                                      "FILE_TYPE = 'tir'\n"
+                                      "[UNITS]\n"
+                                      "LENGTH = 'meter'\n"
+                                      "FORCE = 'newton'\n"
+                                      "ANGLE = 'radians'\n"
+                                      "MASS = 'kg'\n"
+                                      "TIME = 'second'\n"
+                                      "[MODEL]\n"
+                                      "FITTYP = 61 $Magic Formula 6.1\n"
+                                      "[DIMENSION]\n"
+                                      "UNLOADED_RADIUS = 0.2\n"
+                                      "[OPERATING_CONDITIONS]\n"
+                                      "NOMPRES = 83000\n"
+                                      "[INERTIA]\n"
+                                      "MASS = 4.5\n"
+                                      "[VERTICAL]\n"
+                                      "FNOMIN = 700\n"
+                                      "[LONGITUDINAL_COEFFICIENTS]\n"
+                                      "PCX1 = 1.6\n"
+                                      "PDX1 = 1.7\n"
+                                      "PKX1 = 40\n"
+                                      "[LATERAL_COEFFICIENTS]\n"
+                                      "PCY1 = 1.4\n"
+                                      "PDY1 = 1.6\n"
+                                      "PKY1 = -30\n"
+                                      "PKY2 = 1.5\n"
+                                      "[ALIGNING_COEFFICIENTS]\n"
+                                      "QBZ1 = 8\n"
+                                      "QCZ1 = 1.2\n"
+                                      "QDZ1 = 0.08\n";
 
 static MmmStatus
 mmm_test_parse (const char *text, MmmTirParams *params, MmmError *error)
@@ -57,8 +56,8 @@ mmm_test_parse_edited (const char *from, const char *to, MmmTirParams *params, M
       fprintf (stderr, "test bug: '%s' not in the minimal file\n", from);
       exit (1);
     }
-  size_t head = (size_t) (at - mmm_minimal_tir);
-  snprintf (buf, sizeof buf, "%.*s%s%s", (int) head, mmm_minimal_tir, to, at + strlen (from));
+  size_t head = (size_t)(at - mmm_minimal_tir);
+  snprintf (buf, sizeof buf, "%.*s%s%s", (int)head, mmm_minimal_tir, to, at + strlen (from));
   return mmm_test_parse (buf, params, error);
 }
 
@@ -104,35 +103,34 @@ mmm_test_syntax_variants (void)
   MmmError e;
   /* CRLF, tabs, lone CR, comments with '!', trailing comments, quoted values with '$',
    * a [SHAPE] table, a {} block, an unknown key, LFZ0 spelt with a zero, a blank value. */
-  const char *text =
-    "! a comment line\r\n"
-    "$ another\r\n"
-    "[MODEL]\r\n"
-    "FITTYP\t=\t61\t$ version\r\n"
-    "TYRESIDE = 'Right'\r\n"
-    "PROPERTY_FILE_FORMAT = 'USER $not a comment'\r"
-    "[DIMENSION]\n"
-    "UNLOADED_RADIUS = 2.0D-1\n"
-    "[SHAPE]\n"
-    "{radial width}\n"
-    " 1.0    0.0\n"
-    " 1.0    0.4\n"
-    "[OPERATING_CONDITIONS]\n"
-    "NOMPRES = 83000\n"
-    "INFLPRES =\n"
-    "{ a block\n"
-    "  that spans lines }\n"
-    "[VERTICAL]\n"
-    "FNOMIN = 700\n"
-    "SOME_VENDOR_KEY = 12\n"
-    "[SCALING_COEFFICIENTS]\n"
-    "LFZ0 = 0.9\n"
-    "[LONGITUDINAL_COEFFICIENTS]\n"
-    "PCX1 = 1.6\nPDX1 = 1.7\nPKX1 = 40\n"
-    "[LATERAL_COEFFICIENTS]\n"
-    "pcy1 = 1.4\nPDY1 = +1.6e0\nPKY1 = -30\nPKY2 = 1.5\n"
-    "[ALIGNING_COEFFICIENTS]\n"
-    "QBZ1 = 8\nQCZ1 = 1.2\nQDZ1 = .08\n";
+  const char *text = "! a comment line\r\n"
+                     "$ another\r\n"
+                     "[MODEL]\r\n"
+                     "FITTYP\t=\t61\t$ version\r\n"
+                     "TYRESIDE = 'Right'\r\n"
+                     "PROPERTY_FILE_FORMAT = 'USER $not a comment'\r"
+                     "[DIMENSION]\n"
+                     "UNLOADED_RADIUS = 2.0D-1\n"
+                     "[SHAPE]\n"
+                     "{radial width}\n"
+                     " 1.0    0.0\n"
+                     " 1.0    0.4\n"
+                     "[OPERATING_CONDITIONS]\n"
+                     "NOMPRES = 83000\n"
+                     "INFLPRES =\n"
+                     "{ a block\n"
+                     "  that spans lines }\n"
+                     "[VERTICAL]\n"
+                     "FNOMIN = 700\n"
+                     "SOME_VENDOR_KEY = 12\n"
+                     "[SCALING_COEFFICIENTS]\n"
+                     "LFZ0 = 0.9\n"
+                     "[LONGITUDINAL_COEFFICIENTS]\n"
+                     "PCX1 = 1.6\nPDX1 = 1.7\nPKX1 = 40\n"
+                     "[LATERAL_COEFFICIENTS]\n"
+                     "pcy1 = 1.4\nPDY1 = +1.6e0\nPKY1 = -30\nPKY2 = 1.5\n"
+                     "[ALIGNING_COEFFICIENTS]\n"
+                     "QBZ1 = 8\nQCZ1 = 1.2\nQDZ1 = .08\n";
   MmmStatus s = mmm_test_parse (text, &p, &e);
   char msg[2048];
   MMM_CHECK_MSG (s == MMM_OK, "%s", mmm_error_format (&e, msg, sizeof msg));
@@ -146,7 +144,8 @@ mmm_test_syntax_variants (void)
   MMM_CHECK (strcmp (p.unknown_keys, "SOME_VENDOR_KEY") == 0);
 }
 
-typedef struct {
+typedef struct
+{
   const char *from, *to;
   MmmStatus status;
   const char *field;
@@ -201,8 +200,8 @@ mmm_test_errors (void)
         {
           char edited[8192];
           const char *at = strstr (mmm_minimal_tir, c->from);
-          snprintf (edited, sizeof edited, "%.*s%s%s", (int) (at - mmm_minimal_tir),
-                    mmm_minimal_tir, c->to, at + strlen (c->from));
+          snprintf (edited, sizeof edited, "%.*s%s%s", (int)(at - mmm_minimal_tir), mmm_minimal_tir,
+                    c->to, at + strlen (c->from));
           int line = mmm_test_line_of (edited, c->line_of);
           MMM_CHECK_MSG (e.line == line, "case %zu: line %d, expected %d (%s)", i, e.line, line,
                          msg);
@@ -277,12 +276,12 @@ mmm_test_fuzz (const char *text, size_t length, const char *label)
         }
     }
   uint32_t state = 12345;
-  static const char junk[] = { '\0', '\n', '\r', '=', '$', '!', '[', ']', '{', '}', '\'', 'x', '9',
-                               '.', '-', 'e', ' ', (char) 0xff };
+  static const char junk[] = { '\0', '\n', '\r', '=', '$', '!', '[', ']', '{',
+                               '}',  '\'', 'x',  '9', '.', '-', 'e', ' ', (char)0xff };
   for (int round = 0; round < 3000; round++)
     {
       memcpy (buf, text, length);
-      int edits = 1 + (int) (mmm_test_random (&state) % 4);
+      int edits = 1 + (int)(mmm_test_random (&state) % 4);
       for (int k = 0; k < edits; k++)
         buf[mmm_test_random (&state) % length] = junk[mmm_test_random (&state) % sizeof junk];
       MmmTirParams p;
@@ -313,8 +312,8 @@ mmm_test_read_file (const char *path, size_t *length)
   fseek (f, 0, SEEK_END);
   long n = ftell (f);
   fseek (f, 0, SEEK_SET);
-  char *text = malloc ((size_t) n + 1);
-  *length = fread (text, 1, (size_t) n, f);
+  char *text = malloc ((size_t)n + 1);
+  *length = fread (text, 1, (size_t)n, f);
   text[*length] = '\0';
   fclose (f);
   return text;
@@ -367,8 +366,8 @@ mmm_test_reference_files (void)
 static void
 mmm_test_locale_independent (void)
 {
-  static const char *comma_locales[] = { "nl_NL.UTF-8", "de_DE.UTF-8", "fr_FR.UTF-8",
-                                         "th_TH.UTF-8" };
+  static const char *comma_locales[]
+      = { "nl_NL.UTF-8", "de_DE.UTF-8", "fr_FR.UTF-8", "th_TH.UTF-8" };
   const char *found = NULL;
   for (size_t i = 0; i < sizeof comma_locales / sizeof comma_locales[0] && !found; i++)
     if (setlocale (LC_NUMERIC, comma_locales[i]) != NULL)
