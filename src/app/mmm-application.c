@@ -28,7 +28,8 @@ static const GOptionEntry mmm_application_options[] = {
   { "setup", 's', 0, G_OPTION_ARG_FILENAME, NULL, N_ ("Open this setup file"), N_ ("FILE.yaml") },
   { "screenshot", 0, 0, G_OPTION_ARG_FILENAME, NULL,
     N_ ("Run, save the window as a PNG image and quit"), N_ ("OUT.png") },
-  { "size", 0, 0, G_OPTION_ARG_STRING, NULL, N_ ("Window size for --screenshot"), N_ ("WxH") },
+  { "size", 0, 0, G_OPTION_ARG_STRING, NULL,
+    N_ ("Outer window size for --screenshot, header bar included"), N_ ("WxH") },
   { "version", 0, 0, G_OPTION_ARG_NONE, NULL, N_ ("Print the version and quit"), NULL },
   { NULL, 0, 0, 0, NULL, NULL, NULL },
 };
@@ -95,7 +96,7 @@ mmm_application_open_setup (MmmApplication *self, const char *path)
   g_autoptr (GError) error = NULL;
 
   if (self->width > 0 && self->height > 0)
-    gtk_window_set_default_size (GTK_WINDOW (window), self->width, self->height);
+    mmm_screenshot_set_outer_size (GTK_WINDOW (window), self->width, self->height);
   if (self->screenshot_path != NULL)
     {
       g_signal_connect (window, "result-changed", G_CALLBACK (mmm_application_result_changed_cb),
@@ -222,6 +223,9 @@ mmm_application_startup (GApplication *application)
     { "win.export-report", { "<Primary><Shift>e", NULL } },
     { "win.show-help-overlay", { "<Primary>question", NULL } },
     { "win.show-inputs", { "F9", NULL } },
+    { "win.show-menu", { "F10", NULL } },
+    { "win.study", { "<Primary><Shift>d", NULL } },
+    { "win.live", { "<Primary>l", NULL } },
   };
 
   G_APPLICATION_CLASS (mmm_application_parent_class)->startup (application);

@@ -53,6 +53,7 @@ struct _MmmKpiPanel
   GtkBox parent_instance;
 
   GtkLabel *baseline_label;
+  GtkLabel *edge_label; /* what an orange value means, shown while there is one */
   GtkWidget *sidecar_frame;
   GtkGrid *sidecar_grid;
   GtkGrid *entry_grid;
@@ -136,10 +137,12 @@ mmm_kpi_panel_build_rows (MmmKpiPanel *self)
       gtk_label_set_text (name, _ (rows[i].label));
       gtk_widget_set_hexpand (GTK_WIDGET (name), TRUE);
       /* A sidecar's two value columns must not widen the window at 1366 px:
-       * names give way (full text in the tooltip), numbers never do. */
-      gtk_label_set_ellipsize (name, PANGO_ELLIPSIZE_END);
-      gtk_label_set_width_chars (name, 16);
-      gtk_widget_set_tooltip_text (GTK_WIDGET (name), _ (rows[i].label));
+       * names give way by wrapping onto a second line, numbers never do. */
+      gtk_label_set_line_wrap (name, TRUE);
+      gtk_label_set_line_wrap_mode (name, PANGO_WRAP_WORD_CHAR);
+      gtk_label_set_width_chars (name, 12);
+      gtk_label_set_max_width_chars (name, 24);
+      gtk_widget_set_tooltip_text (GTK_WIDGET (name), _ (mmm_kpi_row_tooltip (&rows[i])));
       row.value = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE, r, 1.0f, "mmm-kpi-value");
       row.value_right
           = mmm_kpi_panel_add_label (grid, MMM_KPI_COLUMN_VALUE_RIGHT, r, 1.0f, "mmm-kpi-value");
@@ -245,7 +248,8 @@ mmm_kpi_panel_set_delta (GtkLabel *label, const MmmKpiRow *row, const MmmKpiValu
   gtk_widget_set_tooltip_text (GTK_WIDGET (label), tip);
 }
 
-static void
+/* Returns whether the value is on the edge of the grid (shown orange). */
+static gboolean
 mmm_kpi_panel_show_value (GtkLabel *label, const MmmKpiRow *row, const MmmKpis *kpis)
 {
   const MmmKpiValue *value = mmm_kpi_row_value (row, kpis);
@@ -253,7 +257,9 @@ mmm_kpi_panel_show_value (GtkLabel *label, const MmmKpiRow *row, const MmmKpis *
   if (!value->available)
     {
       mmm_kpi_panel_set_unavailable (label, value->reason);
-      return;
+      gtk_style_context_remove_class (gtk_widget_get_style_context (GTK_WIDGET (label)),
+                                      "mmm-warning");
+      return FALSE;
     }
   gboolean edge = mmm_kpi_row_at_grid_edge (row, kpis);
   mmm_kpi_panel_set_number (label, value->value * row->scale, row->digits, _ (row->unit),
@@ -265,23 +271,25 @@ mmm_kpi_panel_show_value (GtkLabel *label, const MmmKpiRow *row, const MmmKpis *
     gtk_style_context_add_class (style, "mmm-warning");
   else
     gtk_style_context_remove_class (style, "mmm-warning");
+  return edge;
 }
 
-/* right and right_baseline are the right turns of a sidecar, NULL for a car. */
-static void
+/* right and right_baseline are the right turns of a sidecar, NULL for a car.
+ * Returns whether a value is on the edge of the grid. */
+static gboolean
 mmm_kpi_panel_show_row (MmmKpiPanelRow *row, const MmmKpis *kpis, const MmmKpis *baseline,
                         const MmmKpis *right, const MmmKpis *right_baseline)
 {
   const MmmKpiValue *cn = right == NULL ? mmm_kpi_row_cn (row->row, kpis) : NULL;
 
-  mmm_kpi_panel_show_value (row->value, row->row, kpis);
+  gboolean edge = mmm_kpi_panel_show_value (row->value, row->row, kpis);
   gtk_widget_set_visible (GTK_WIDGET (row->value_right), right != NULL);
   gtk_widget_set_visible (GTK_WIDGET (row->delta_right), right != NULL && right_baseline != NULL);
   /* A sidecar's delta has a line of its own: no baseline, no empty line. */
   gtk_widget_set_visible (GTK_WIDGET (row->delta), right == NULL || baseline != NULL);
   if (right != NULL)
     {
-      mmm_kpi_panel_show_value (row->value_right, row->row, right);
+      edge = mmm_kpi_panel_show_value (row->value_right, row->row, right) || edge;
       mmm_kpi_panel_set_delta (row->delta_right, row->row, mmm_kpi_row_value (row->row, right),
                                right_baseline != NULL ? mmm_kpi_row_value (row->row, right_baseline)
                                                       : NULL);
@@ -300,6 +308,7 @@ mmm_kpi_panel_show_row (MmmKpiPanelRow *row, const MmmKpis *kpis, const MmmKpis 
     }
   mmm_kpi_panel_set_delta (row->delta, row->row, mmm_kpi_row_value (row->row, kpis),
                            baseline != NULL ? mmm_kpi_row_value (row->row, baseline) : NULL);
+  return edge;
 }
 
 static void
@@ -393,9 +402,11 @@ mmm_kpi_panel_refresh (MmmKpiPanel *self)
                                   ? mmm_result_get_side_kpis (self->baseline, MMM_KPI_SIDE_RIGHT)
                                   : NULL;
 
+  gboolean edge = FALSE;
   for (guint i = 0; i < self->rows->len; i++)
-    mmm_kpi_panel_show_row (&g_array_index (self->rows, MmmKpiPanelRow, i), kpis, base, right,
-                            right_base);
+    edge = mmm_kpi_panel_show_row (&g_array_index (self->rows, MmmKpiPanelRow, i), kpis, base,
+                                   right, right_base)
+           || edge;
   mmm_kpi_panel_show_wheels (&self->wheels[0][0], &kpis->limit_state);
   mmm_kpi_panel_show_wheels (&self->wheels[1][0], &kpis->steady_state);
   if (right != NULL)
@@ -406,6 +417,7 @@ mmm_kpi_panel_refresh (MmmKpiPanel *self)
     }
   mmm_kpi_panel_show_sides (self, right != NULL);
   gtk_widget_set_visible (GTK_WIDGET (self->baseline_label), self->baseline != NULL);
+  gtk_widget_set_visible (GTK_WIDGET (self->edge_label), edge);
 }
 
 void
@@ -442,6 +454,7 @@ mmm_kpi_panel_clear (MmmKpiPanel *self, const char *reason)
     }
   mmm_kpi_panel_show_sides (self, FALSE);
   gtk_widget_set_visible (GTK_WIDGET (self->baseline_label), FALSE);
+  gtk_widget_set_visible (GTK_WIDGET (self->edge_label), FALSE);
   g_clear_object (&self->result);
   g_clear_object (&self->baseline);
 }
@@ -504,6 +517,7 @@ mmm_kpi_panel_class_init (MmmKpiPanelClass *klass)
 
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/kpi-panel.ui");
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, baseline_label);
+  gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, edge_label);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, sidecar_frame);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, sidecar_grid);
   gtk_widget_class_bind_template_child (widget_class, MmmKpiPanel, entry_grid);

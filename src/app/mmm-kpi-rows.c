@@ -27,10 +27,10 @@
 
 static const MmmKpiRow mmm_kpi_row_table[] = {
   DERIVATIVE_ROWS ("entry", MMM_KPI_ZONE_ENTRY, entry),
-  { "entry.dn_day_iso_delta", MMM_KPI_ZONE_ENTRY, N_ ("∂N/∂Ay along iso-δ"), N_ ("N·m/g"),
+  { "entry.dn_day_iso_delta", MMM_KPI_ZONE_ENTRY, N_ ("∂N/∂Ay (iso-δ)"), N_ ("N·m/g"),
     OFF (entry.dn_day_iso_delta_nm_per_g), OFF (entry.dcn_day_iso_delta_per_g), NONE, 1.0, 0,
     MMM_KPI_BETTER_NONE },
-  { "entry.dn_day_iso_beta", MMM_KPI_ZONE_ENTRY, N_ ("∂N/∂Ay along iso-β"), N_ ("N·m/g"),
+  { "entry.dn_day_iso_beta", MMM_KPI_ZONE_ENTRY, N_ ("∂N/∂Ay (iso-β)"), N_ ("N·m/g"),
     OFF (entry.dn_day_iso_beta_nm_per_g), OFF (entry.dcn_day_iso_beta_per_g), NONE, 1.0, 0,
     MMM_KPI_BETTER_NONE },
 
@@ -57,8 +57,8 @@ static const MmmKpiRow mmm_kpi_row_table[] = {
   { "steady.stability_index", MMM_KPI_ZONE_STEADY, N_ ("Stability index"), N_ ("1/g"),
     OFF (steady_stability_index_per_g), NONE, NONE, 1.0, 4, MMM_KPI_BETTER_LOWER },
   DERIVATIVE_ROWS ("steady", MMM_KPI_ZONE_STEADY, steady_derivatives),
-  { "steady.crossing", MMM_KPI_ZONE_STEADY, N_ ("Best grid N = 0 crossing"), N_ ("g"),
-    OFF (crossing.ay_g), NONE, OFF (crossing.at_grid_edge), 1.0, 3, MMM_KPI_BETTER_NONE },
+  { "steady.crossing", MMM_KPI_ZONE_STEADY, N_ ("N = 0 crossing"), N_ ("g"), OFF (crossing.ay_g),
+    NONE, OFF (crossing.at_grid_edge), 1.0, 3, MMM_KPI_BETTER_NONE },
   { "steady.crossing_residual", MMM_KPI_ZONE_STEADY, N_ ("its residual N"), N_ ("N·m"),
     OFF (crossing.n_nm), NONE, NONE, 1.0, 1, MMM_KPI_BETTER_NONE },
 
@@ -151,4 +151,33 @@ const MmmKpiCarState *
 mmm_kpi_zone_car_state (MmmKpiZone zone, const MmmKpis *kpis)
 {
   return zone == MMM_KPI_ZONE_LIMIT_STATE ? &kpis->limit_state : &kpis->steady_state;
+}
+
+/* Explanations for labels kept short enough not to be cut in a narrow panel. */
+static const struct
+{
+  const char *key;
+  const char *tooltip;
+} mmm_kpi_row_tooltips[] = {
+  { "entry.dn_day_iso_delta",
+    N_ ("∂N/∂Ay along iso-δ: how the yaw moment changes with lateral acceleration at a fixed "
+        "steer angle δ") },
+  { "entry.dn_day_iso_beta",
+    N_ ("∂N/∂Ay along iso-β: how the yaw moment changes with lateral acceleration at a fixed "
+        "body slip angle β") },
+  { "steady.crossing",
+    N_ ("Best grid N = 0 crossing: the largest lateral acceleration, interpolated along a grid "
+        "line, where the yaw moment crosses zero; below it, the residual N of a fresh solve "
+        "there") },
+};
+
+const char *
+mmm_kpi_row_tooltip (const MmmKpiRow *row)
+{
+  g_return_val_if_fail (row != NULL, NULL);
+
+  for (gsize i = 0; i < G_N_ELEMENTS (mmm_kpi_row_tooltips); i++)
+    if (g_strcmp0 (row->key, mmm_kpi_row_tooltips[i].key) == 0)
+      return mmm_kpi_row_tooltips[i].tooltip;
+  return row->label;
 }

@@ -47,6 +47,10 @@ typedef struct
 
 const MmmKpiRow *mmm_kpi_rows (guint *n_rows);
 
+/* The row's explanation for its tooltip, untranslated: a longer text for the
+ * short labels, else the label itself. */
+const char *mmm_kpi_row_tooltip (const MmmKpiRow *row);
+
 const MmmKpiValue *mmm_kpi_row_value (const MmmKpiRow *row, const MmmKpis *kpis);
 /* NULL when the row has no C_N value. */
 const MmmKpiValue *mmm_kpi_row_cn (const MmmKpiRow *row, const MmmKpis *kpis);

@@ -43,9 +43,11 @@ mmm_kpi_sidecar_build (GtkGrid *grid, GtkLabel **values)
 
       gtk_label_set_xalign (GTK_LABEL (name), 0.0f);
       gtk_widget_set_hexpand (name, TRUE);
-      /* Names give way to the numbers in a narrow panel (as the zone rows). */
-      gtk_label_set_ellipsize (GTK_LABEL (name), PANGO_ELLIPSIZE_END);
-      gtk_label_set_width_chars (GTK_LABEL (name), 26);
+      /* Names give way to the numbers in a narrow panel by wrapping (as the zone rows). */
+      gtk_label_set_line_wrap (GTK_LABEL (name), TRUE);
+      gtk_label_set_line_wrap_mode (GTK_LABEL (name), PANGO_WRAP_WORD_CHAR);
+      gtk_label_set_width_chars (GTK_LABEL (name), 12);
+      gtk_label_set_max_width_chars (GTK_LABEL (name), 26);
       gtk_widget_set_tooltip_text (name, _ (mmm_kpi_sidecar_rows[r].label));
       gtk_label_set_xalign (GTK_LABEL (value), 1.0f);
       gtk_style_context_add_class (gtk_widget_get_style_context (value), "mmm-kpi-value");

@@ -15,6 +15,7 @@ struct _MmmPlotPanel
   GtkBox *delta_box;
   GtkBox *beta_box;
   GtkLabel *readout_label;
+  GtkImage *readout_hint; /* a mouse icon whose tooltip explains the read-out */
 
   MmmPlotArea *areas[MMM_PLOT_PANEL_N_PAGES];
 };
@@ -57,8 +58,10 @@ mmm_plot_panel_readout_cb (MmmPlotArea *area, GParamSpec *pspec, MmmPlotPanel *s
 {
   const char *text = mmm_plot_area_get_readout (area);
 
-  gtk_label_set_text (self->readout_label,
-                      text[0] != '\0' ? text : _ ("Hover over the plot to read the nearest point"));
+  /* Idle, the mouse icon's tooltip says what hovering does. */
+  gtk_label_set_text (self->readout_label, text);
+  gtk_widget_set_tooltip_text (GTK_WIDGET (self->readout_label), text[0] != '\0' ? text : NULL);
+  gtk_widget_set_visible (GTK_WIDGET (self->readout_hint), text[0] == '\0');
 }
 
 static void
@@ -71,7 +74,9 @@ static void
 mmm_plot_panel_switch_page_cb (GtkNotebook *notebook, GtkWidget *page, guint page_num,
                                MmmPlotPanel *self)
 {
-  gtk_label_set_text (self->readout_label, _ ("Hover over the plot to read the nearest point"));
+  gtk_label_set_text (self->readout_label, "");
+  gtk_widget_set_tooltip_text (GTK_WIDGET (self->readout_label), NULL);
+  gtk_widget_set_visible (GTK_WIDGET (self->readout_hint), TRUE);
 }
 
 static void
@@ -86,6 +91,7 @@ mmm_plot_panel_class_init (MmmPlotPanelClass *klass)
   gtk_widget_class_bind_template_child (widget_class, MmmPlotPanel, delta_box);
   gtk_widget_class_bind_template_child (widget_class, MmmPlotPanel, beta_box);
   gtk_widget_class_bind_template_child (widget_class, MmmPlotPanel, readout_label);
+  gtk_widget_class_bind_template_child (widget_class, MmmPlotPanel, readout_hint);
   gtk_widget_class_bind_template_callback (widget_class, mmm_plot_panel_reset_clicked_cb);
   gtk_widget_class_bind_template_callback (widget_class, mmm_plot_panel_switch_page_cb);
 }

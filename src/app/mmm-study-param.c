@@ -149,7 +149,8 @@ mmm_study_param_check_path (MmmStudyParam *self)
     {
       self->path_ok = TRUE;
       g_autofree char *unit = g_strstrip (g_strdup (mmm_setup_path_unit (path)));
-      message = g_strdup_printf (_ ("Base value: %g %s"), self->base_value, unit);
+      /* Four significant figures, as the KPI panel: "54.55 %", not "54.5455 %". */
+      message = g_strdup_printf (_ ("Base value: %.4g %s"), self->base_value, unit);
     }
   gtk_label_set_text (self->path_message, message);
   mmm_field_set_widget_invalid (GTK_WIDGET (self->path_entry),

@@ -185,11 +185,15 @@ mmm_study_plot_draw (GtkWidget *widget, cairo_t *cr)
 
   if (!mmm_study_plot_data_build (self, &d))
     {
-      MmmPlotCurves empty = { _ ("No study results yet"), NULL, "", "", NULL, 0, NULL };
+      /* One message, in the plot area: no title above it, no generic detail. */
+      MmmPlotCurves empty = { NULL, NULL, "", "", NULL, 0, NULL };
+      MmmPlotStyle style = self->style;
+      style.strings.curves_empty = _ ("No study results yet");
+      style.strings.curves_empty_detail = NULL;
       MmmPlotView view;
       mmm_plot_view_init (&view);
       mmm_plot_curves_autoscale (&empty, &view);
-      mmm_plot_draw_curves (&empty, &view, &self->style, cr, width, height);
+      mmm_plot_draw_curves (&empty, &view, &style, cr, width, height);
       mmm_study_plot_data_clear (&d);
       return GDK_EVENT_STOP;
     }

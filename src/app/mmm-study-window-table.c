@@ -66,16 +66,42 @@ mmm_study_window_table_fill (MmmStudyWindow *self)
   gtk_tree_view_set_model (self->results_view, GTK_TREE_MODEL (store));
 }
 
+/* Significant figures of a column's largest value; the others get as many
+ * decimals, so a column reads with one precision ("1.805", "1.800"). */
+#define MMM_STUDY_TABLE_SIGNIFICANT 4
+#define MMM_STUDY_TABLE_MAX_DECIMALS 6
+
+static int
+mmm_study_window_column_decimals (GtkTreeModel *model, int column)
+{
+  GtkTreeIter iter;
+  double largest = 0.0;
+
+  for (gboolean ok = gtk_tree_model_get_iter_first (model, &iter); ok;
+       ok = gtk_tree_model_iter_next (model, &iter))
+    {
+      double x = NAN;
+      gtk_tree_model_get (model, &iter, column, &x, -1);
+      if (isfinite (x))
+        largest = fmax (largest, fabs (x));
+    }
+  if (largest == 0.0)
+    return 0;
+  int decimals = MMM_STUDY_TABLE_SIGNIFICANT - 1 - (int)floor (log10 (largest));
+  return CLAMP (decimals, 0, MMM_STUDY_TABLE_MAX_DECIMALS);
+}
+
 static void
 mmm_study_window_number_cell_cb (GtkTreeViewColumn *column, GtkCellRenderer *cell,
                                  GtkTreeModel *model, GtkTreeIter *iter, gpointer data)
 {
   double x = NAN;
   char text[64] = "";
+  int decimals = GPOINTER_TO_INT (g_object_get_data (G_OBJECT (column), "mmm-decimals"));
 
   gtk_tree_model_get (model, iter, GPOINTER_TO_INT (data), &x, -1);
   if (isfinite (x))
-    g_snprintf (text, sizeof text, "%.5g", x);
+    g_snprintf (text, sizeof text, "%.*f", decimals, x);
   g_object_set (cell, "text", text, NULL);
 }
 
@@ -86,10 +112,28 @@ mmm_study_window_add_column (MmmStudyWindow *self, const char *title, int column
   GtkTreeViewColumn *col = gtk_tree_view_column_new ();
 
   gtk_tree_view_column_set_title (col, title);
+  /* Long KPI names wrap in the header rather than widening their column, so
+   * the table (which scrolls sideways when it must) shows its last column. */
+  GtkWidget *header = gtk_label_new (title);
+  gtk_label_set_line_wrap (GTK_LABEL (header), TRUE);
+  gtk_label_set_line_wrap_mode (GTK_LABEL (header), PANGO_WRAP_WORD_CHAR);
+  /* The header is sized at its minimum: ask for up to 12 characters a line. */
+  gtk_label_set_width_chars (GTK_LABEL (header), MIN ((int)g_utf8_strlen (title, -1), 12));
+  gtk_label_set_max_width_chars (GTK_LABEL (header), 14);
+  gtk_label_set_justify (GTK_LABEL (header), number ? GTK_JUSTIFY_RIGHT : GTK_JUSTIFY_LEFT);
+  gtk_label_set_xalign (GTK_LABEL (header), number ? 1.0f : 0.0f);
+  gtk_widget_set_tooltip_text (header, title);
+  gtk_widget_show (header);
+  gtk_tree_view_column_set_widget (col, header);
+  gtk_tree_view_column_set_alignment (col, number ? 1.0f : 0.0f);
+  gtk_tree_view_column_set_expand (col, !number);
   gtk_tree_view_column_set_resizable (col, TRUE);
   gtk_tree_view_column_pack_start (col, cell, TRUE);
   if (number)
     {
+      GtkTreeModel *model = gtk_tree_view_get_model (self->results_view);
+      int decimals = model != NULL ? mmm_study_window_column_decimals (model, column) : 3;
+      g_object_set_data (G_OBJECT (col), "mmm-decimals", GINT_TO_POINTER (decimals));
       g_object_set (cell, "xalign", 1.0, NULL);
       gtk_tree_view_column_set_cell_data_func (col, cell, mmm_study_window_number_cell_cb,
                                                GINT_TO_POINTER (column), NULL);

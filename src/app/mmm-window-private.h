@@ -12,6 +12,7 @@ struct _MmmWindow
   /* Template children */
   GtkHeaderBar *header_bar;
   GtkWidget *run_button;
+  GtkWidget *menu_button; /* the primary menu, opened by win.show-menu (F10) */
   GtkPaned *main_paned;
   GtkNotebook *input_notebook;
   GtkWidget *vehicle_tab_label;

@@ -307,7 +307,18 @@ mmm_window_show_inputs_action_cb (GSimpleAction *action, GVariant *state, gpoint
   gtk_widget_set_visible (GTK_WIDGET (self->input_notebook), g_variant_get_boolean (state));
 }
 
+static void
+mmm_window_show_menu_action_cb (GSimpleAction *action, GVariant *param, gpointer user_data)
+{
+  MmmWindow *self = MMM_WINDOW (user_data);
+  GtkToggleButton *button = GTK_TOGGLE_BUTTON (self->menu_button);
+
+  /* F10 opens the primary menu, as in other GNOME applications; again closes it. */
+  gtk_toggle_button_set_active (button, !gtk_toggle_button_get_active (button));
+}
+
 static const GActionEntry mmm_window_actions[] = {
+  { "show-menu", mmm_window_show_menu_action_cb, NULL, NULL, NULL, { 0 } },
   { "show-inputs", NULL, NULL, "true", mmm_window_show_inputs_action_cb, { 0 } },
   { "run", mmm_window_run_action_cb, NULL, NULL, NULL, { 0 } },
   { "cancel", mmm_window_cancel_action_cb, NULL, NULL, NULL, { 0 } },
@@ -414,6 +425,7 @@ mmm_window_class_init (MmmWindowClass *klass)
   gtk_widget_class_set_template_from_resource (widget_class, "/org/mmm/Mmm/ui/window.ui");
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, header_bar);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, run_button);
+  gtk_widget_class_bind_template_child (widget_class, MmmWindow, menu_button);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, main_paned);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, input_notebook);
   gtk_widget_class_bind_template_child (widget_class, MmmWindow, vehicle_tab_label);
@@ -490,9 +502,6 @@ mmm_window_init (MmmWindow *self)
 MmmWindow *
 mmm_window_new (GtkApplication *application)
 {
-  static const char *const study_accels[] = { "<Primary><Shift>d", NULL };
-
-  if (application != NULL)
-    gtk_application_set_accels_for_action (application, "win.study", study_accels);
+  /* The accelerators are the application's (mmm_application_startup). */
   return g_object_new (MMM_TYPE_WINDOW, "application", application, NULL);
 }

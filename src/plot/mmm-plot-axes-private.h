@@ -13,6 +13,21 @@ typedef struct
   double y2_per_y;      /* right-axis value per left-axis value (e.g. C_N per N·m); 0: none */
 } MmmPlotAxesSpec;
 
+/* Most ticks an axis draws. */
+#define MMM_PLOT_AXES_MAX_TICKS 64
+
+/* The tick steps of the x and y axes of view at scale s: at least three ticks each. */
+double mmm_plot_axes_x_step (const MmmPlotView *view, double s);
+double mmm_plot_axes_y_step (const MmmPlotView *view, double s);
+
+/* Which of n tick labels centred at pos (along the axis) with half-extents half to draw
+ * (keep): every k-th for the smallest k that clears them by gap, and always the last one.
+ * Returns how many are kept. */
+int mmm_plot_label_thin (const double *pos, const double *half, int n, double gap, bool *keep);
+
+/* The x-axis tick values that get a label (at most max), as mmm_plot_axes_draw draws them. */
+int mmm_plot_axes_x_labels (MmmPlotCanvas *c, const MmmPlotView *view, double *values, int max);
+
 /* Fills the page with the background, then draws grid, frame, ticks, tick labels and axis
  * titles around view->area. */
 void mmm_plot_axes_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotAxesSpec *spec,

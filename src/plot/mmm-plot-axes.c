@@ -115,6 +115,102 @@ mmm_plot_axes_vertical_label (MmmPlotCanvas *c, const char *markup, double x, do
   pango_cairo_update_layout (cr, c->layout);
 }
 
+double
+mmm_plot_axes_x_step (const MmmPlotView *view, double s)
+{
+  return mmm_plot_nice_step_min (view->x_min, view->x_max,
+                                 (int)fmax (2.0, view->area.width / (95.0 * s)), 3);
+}
+
+double
+mmm_plot_axes_y_step (const MmmPlotView *view, double s)
+{
+  return mmm_plot_nice_step_min (view->y_min, view->y_max,
+                                 (int)fmax (2.0, view->area.height / (58.0 * s)), 3);
+}
+
+static bool
+mmm_plot_label_clash (const double *pos, const double *half, int i, int j, double gap)
+{
+  return fabs (pos[j] - pos[i]) < half[i] + half[j] + gap;
+}
+
+int
+mmm_plot_label_thin (const double *pos, const double *half, int n, double gap, bool *keep)
+{
+  /* Every k-th tick for the smallest k whose labels clear each other; the last tick is always
+   * labelled (its kept neighbour dropped if they would touch, unless that is the first), so
+   * both ends of the axis read. */
+  for (int k = 1; k <= n; k++)
+    {
+      for (int i = 0; i < n; i++)
+        keep[i] = i % k == 0;
+      if (n > 0 && !keep[n - 1])
+        {
+          int j = (n - 1) / k * k;
+          keep[n - 1] = true;
+          if (j > 0 && mmm_plot_label_clash (pos, half, j, n - 1, gap))
+            keep[j] = false;
+        }
+      bool ok = true;
+      for (int i = 0, prev = -1; i < n && ok; i++)
+        if (keep[i])
+          {
+            ok = prev < 0 || !mmm_plot_label_clash (pos, half, prev, i, gap);
+            prev = i;
+          }
+      if (ok)
+        break;
+    }
+  int kept = 0;
+  for (int i = 0; i < n; i++)
+    kept += keep[i];
+  return kept;
+}
+
+int
+mmm_plot_axes_x_labels (MmmPlotCanvas *c, const MmmPlotView *view, double *values, int max)
+{
+  double step = mmm_plot_axes_x_step (view, c->s);
+  double pos[MMM_PLOT_AXES_MAX_TICKS], half[MMM_PLOT_AXES_MAX_TICKS],
+      v_all[MMM_PLOT_AXES_MAX_TICKS];
+  bool keep[MMM_PLOT_AXES_MAX_TICKS];
+  char buf[64];
+  int n = 0;
+  for (double v = mmm_plot_axes_first_tick (view->x_min, step);
+       v <= view->x_max + 1e-6 * step && n < MMM_PLOT_AXES_MAX_TICKS; v += step)
+    {
+      double py, w;
+      mmm_plot_view_to_pixel (view, v, 0.0, &pos[n], &py);
+      mmm_plot_format_tick (v, step, buf, sizeof buf);
+      mmm_plot_canvas_set_text (c, buf, false, c->style->tick_font_pt, false, &w, NULL);
+      half[n] = 0.5 * w;
+      v_all[n++] = v;
+    }
+  mmm_plot_label_thin (pos, half, n, 4.0 * c->s, keep);
+  int out = 0;
+  for (int i = 0; i < n && out < max; i++)
+    if (keep[i])
+      values[out++] = v_all[i];
+  return out;
+}
+
+int
+mmm_plot_axes_x_tick_labels (const MmmPlotView *view, const MmmPlotStyle *style, double *values,
+                             int max)
+{
+  cairo_surface_t *surface = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t *cr = cairo_create (surface);
+  MmmPlotStyle storage;
+  MmmPlotCanvas c;
+  mmm_plot_canvas_init (&c, cr, style, &storage);
+  int n = mmm_plot_axes_x_labels (&c, view, values, max);
+  mmm_plot_canvas_clear (&c);
+  cairo_destroy (cr);
+  cairo_surface_destroy (surface);
+  return n;
+}
+
 void
 mmm_plot_axes_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotAxesSpec *spec,
                     int width, int height)
@@ -129,10 +225,8 @@ mmm_plot_axes_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotAxes
   mmm_plot_canvas_rgb (c, st->background, 1.0);
   cairo_paint (cr);
 
-  double x_step
-      = mmm_plot_nice_step (view->x_max - view->x_min, (int)fmax (2.0, a->width / (95.0 * s)));
-  double y_step
-      = mmm_plot_nice_step (view->y_max - view->y_min, (int)fmax (2.0, a->height / (58.0 * s)));
+  double x_step = mmm_plot_axes_x_step (view, s);
+  double y_step = mmm_plot_axes_y_step (view, s);
   double x0 = mmm_plot_axes_first_tick (view->x_min, x_step);
   double y0 = mmm_plot_axes_first_tick (view->y_min, y_step);
   double eps_x = 1e-6 * x_step, eps_y = 1e-6 * y_step;
@@ -183,14 +277,21 @@ mmm_plot_axes_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotAxes
 
   double tick = 5.0 * s, gap = 3.0 * s;
   double label_h = 0.0, label_w = 0.0;
+  double labelled[MMM_PLOT_AXES_MAX_TICKS];
+  int n_labelled = mmm_plot_axes_x_labels (c, view, labelled, MMM_PLOT_AXES_MAX_TICKS);
   for (double v = x0; v <= view->x_max + eps_x; v += x_step)
     {
-      double px, py, h;
+      double px, py;
       mmm_plot_view_to_pixel (view, v, 0.0, &px, &py);
       cairo_move_to (cr, px, a->y + a->height);
       cairo_line_to (cr, px, a->y + a->height + tick);
       cairo_stroke (cr);
-      mmm_plot_format_tick (v, x_step, buf, sizeof buf);
+    }
+  for (int i = 0; i < n_labelled; i++)
+    {
+      double px, py, h;
+      mmm_plot_view_to_pixel (view, labelled[i], 0.0, &px, &py);
+      mmm_plot_format_tick (labelled[i], x_step, buf, sizeof buf);
       mmm_plot_canvas_set_text (c, buf, false, st->tick_font_pt, false, NULL, &h);
       mmm_plot_canvas_show (c, px, a->y + a->height + tick + gap, 0.5, 0.0, st->foreground, false);
       label_h = fmax (label_h, h);
@@ -223,7 +324,7 @@ mmm_plot_axes_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotAxes
     {
       double lo = fmin (view->y_min * k, view->y_max * k);
       double hi = fmax (view->y_min * k, view->y_max * k);
-      double step = mmm_plot_nice_step (hi - lo, (int)fmax (2.0, a->height / (58.0 * s)));
+      double step = mmm_plot_nice_step_min (lo, hi, (int)fmax (2.0, a->height / (58.0 * s)), 3);
       double w2 = 0.0;
       double xr = a->x + a->width;
       for (double v = mmm_plot_axes_first_tick (lo, step); v <= hi + 1e-6 * step; v += step)

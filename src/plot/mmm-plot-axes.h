@@ -29,6 +29,11 @@ MmmPlotView mmm_plot_layout_view (MmmPlotKind kind, const MmmPlotDiagram *d,
                                   const MmmPlotStyle *style, const MmmPlotView *view, int width,
                                   int height);
 
+/* The x-axis tick values the axes label for view (area set by the layout) in style (NULL:
+ * defaults); at most max are stored in values. Returns their number. */
+int mmm_plot_axes_x_tick_labels (const MmmPlotView *view, const MmmPlotStyle *style, double *values,
+                                 int max);
+
 /* A short English name of the kind ("mmd", "si", "delta", "beta", "curves"), for file names
  * and command lines; and back (returns MMM_PLOT_KIND_COUNT when unknown). */
 const char *mmm_plot_kind_name (MmmPlotKind kind);

@@ -52,14 +52,11 @@ mmm_plot_legend_swatch (MmmPlotCanvas *c, const MmmPlotLegendItem *it, double x,
   cairo_restore (cr);
 }
 
-MmmPlotRect
-mmm_plot_legend_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotLegendItem *items,
-                      int n, MmmPlotLegendCountFunc count, void *data)
+/* The row height and the box size of the n items. */
+static double
+mmm_plot_legend_measure (MmmPlotCanvas *c, const MmmPlotLegendItem *items, int n, MmmPlotRect *box)
 {
-  MmmPlotRect box = { 0 };
-  if (n <= 0 || !c->style->show_legend)
-    return box;
-  double s = c->s, pad = 7.0 * s, swatch_w = 30.0 * s, gap = 7.0 * s, inset = 10.0 * s;
+  double s = c->s, pad = 7.0 * s, swatch_w = 30.0 * s, gap = 7.0 * s;
   double text_w = 0.0, row_h = 0.0;
   for (int i = 0; i < n; i++)
     {
@@ -69,8 +66,22 @@ mmm_plot_legend_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotLe
       row_h = fmax (row_h, h);
     }
   row_h = fmax (row_h + 2.0 * s, 15.0 * s);
-  box.width = pad + swatch_w + gap + text_w + pad;
-  box.height = pad + n * row_h + pad;
+  box->width = pad + swatch_w + gap + text_w + pad;
+  box->height = pad + n * row_h + pad;
+  return row_h;
+}
+
+MmmPlotRect
+mmm_plot_legend_place (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotLegendItem *items,
+                       int n, MmmPlotLegendCountFunc count, void *data, long *score)
+{
+  MmmPlotRect box = { 0 };
+  if (score)
+    *score = 0;
+  if (n <= 0 || !c->style->show_legend)
+    return box;
+  double inset = 10.0 * c->s;
+  mmm_plot_legend_measure (c, items, n, &box);
 
   /* Corners first, then the middles of the edges; the first with the fewest points wins. */
   const MmmPlotRect *a = &view->area;
@@ -94,8 +105,20 @@ mmm_plot_legend_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotLe
           if (best < 0 || k < best)
             best = k, box = r;
         }
+      if (score)
+        *score = best;
     }
+  return box;
+}
 
+void
+mmm_plot_legend_paint (MmmPlotCanvas *c, const MmmPlotLegendItem *items, int n, MmmPlotRect box)
+{
+  if (n <= 0 || box.width <= 0.0)
+    return;
+  MmmPlotRect size;
+  double s = c->s, pad = 7.0 * s, swatch_w = 30.0 * s, gap = 7.0 * s;
+  double row_h = mmm_plot_legend_measure (c, items, n, &size);
   cairo_t *cr = c->cr;
   cairo_save (cr);
   cairo_rectangle (cr, round (box.x) + 0.5, round (box.y) + 0.5, round (box.width),
@@ -114,6 +137,14 @@ mmm_plot_legend_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotLe
                             false);
     }
   cairo_restore (cr);
+}
+
+MmmPlotRect
+mmm_plot_legend_draw (MmmPlotCanvas *c, const MmmPlotView *view, const MmmPlotLegendItem *items,
+                      int n, MmmPlotLegendCountFunc count, void *data)
+{
+  MmmPlotRect box = mmm_plot_legend_place (c, view, items, n, count, data, NULL);
+  mmm_plot_legend_paint (c, items, n, box);
   return box;
 }
 
@@ -190,7 +221,7 @@ mmm_plot_colourbar_draw (MmmPlotCanvas *c, MmmPlotRect rect, const char *title,
   cairo_rectangle (cr, rect.x, rect.y, rect.width, rect.height);
   cairo_stroke (cr);
 
-  double step = mmm_plot_nice_step (hi - lo, (int)fmax (2.0, rect.height / (40.0 * s)));
+  double step = mmm_plot_nice_step_min (lo, hi, (int)fmax (2.0, rect.height / (40.0 * s)), 3);
   char buf[64];
   for (double v = ceil (lo / step - 1e-6) * step; v <= hi + 1e-6 * step; v += step)
     {
@@ -236,15 +267,32 @@ mmm_plot_colourbar_draw_horizontal (MmmPlotCanvas *c, MmmPlotRect rect, const ch
   cairo_stroke (cr);
 
   /* Tick labels are wider than tall: fewer of them than on an upright bar. */
-  double step = mmm_plot_nice_step (hi - lo, (int)fmax (2.0, rect.width / (28.0 * s)));
+  double step = mmm_plot_nice_step_min (lo, hi, (int)fmax (2.0, rect.width / (28.0 * s)), 3);
+  double pos[MMM_PLOT_AXES_MAX_TICKS], half[MMM_PLOT_AXES_MAX_TICKS], vals[MMM_PLOT_AXES_MAX_TICKS];
+  bool keep[MMM_PLOT_AXES_MAX_TICKS];
   char buf[64];
-  for (double v = ceil (lo / step - 1e-6) * step; v <= hi + 1e-6 * step; v += step)
+  int n_ticks = 0;
+  for (double v = ceil (lo / step - 1e-6) * step;
+       v <= hi + 1e-6 * step && n_ticks < MMM_PLOT_AXES_MAX_TICKS; v += step)
     {
-      double x = rect.x + rect.width * (v - lo) / (hi - lo);
+      double w;
+      pos[n_ticks] = rect.x + rect.width * (v - lo) / (hi - lo);
+      mmm_plot_format_tick (v, step, buf, sizeof buf);
+      mmm_plot_canvas_set_text (c, buf, false, c->style->tick_font_pt, false, &w, NULL);
+      half[n_ticks] = 0.5 * w;
+      vals[n_ticks++] = v;
+    }
+  /* Long translated or wide labels on a short bar: fewer labels, never overlapping ones. */
+  mmm_plot_label_thin (pos, half, n_ticks, 3.0 * s, keep);
+  for (int i = 0; i < n_ticks; i++)
+    {
+      double x = pos[i];
       cairo_move_to (cr, x, rect.y + rect.height);
       cairo_line_to (cr, x, rect.y + rect.height + 4.0 * s);
       cairo_stroke (cr);
-      mmm_plot_format_tick (v, step, buf, sizeof buf);
+      if (!keep[i])
+        continue;
+      mmm_plot_format_tick (vals[i], step, buf, sizeof buf);
       mmm_plot_canvas_text (c, buf, false, c->style->tick_font_pt, false, x,
                             rect.y + rect.height + 5.0 * s, 0.5, 0.0, c->style->foreground, false);
     }

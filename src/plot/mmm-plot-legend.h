@@ -33,6 +33,14 @@ MmmPlotRect mmm_plot_legend_draw (MmmPlotCanvas *c, const MmmPlotView *view,
                                   const MmmPlotLegendItem *items, int n,
                                   MmmPlotLegendCountFunc count, void *data);
 
+/* Where mmm_plot_legend_draw would put the items, without drawing; score (may be NULL) gets
+ * count's value there. And drawing them in box. */
+MmmPlotRect mmm_plot_legend_place (MmmPlotCanvas *c, const MmmPlotView *view,
+                                   const MmmPlotLegendItem *items, int n,
+                                   MmmPlotLegendCountFunc count, void *data, long *score);
+void mmm_plot_legend_paint (MmmPlotCanvas *c, const MmmPlotLegendItem *items, int n,
+                            MmmPlotRect box);
+
 /* A vertical colour bar in rect: one stripe per grid value of run's δ (delta) or β (!delta),
  * lowest at the bottom, ticked at nice values on its right, title (markup) above. */
 void mmm_plot_colourbar_draw (MmmPlotCanvas *c, MmmPlotRect rect, const char *title,

@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "mmm-plot-axes-private.h"
 #include "mmm-plot-crosshair.h"
@@ -12,9 +13,19 @@
 /* Legend placement: usable nodes and mid-segments of iso-δ lines inside the box. */
 typedef struct
 {
+  double x, y, w, h;
+} MmmPlotBox;
+
+typedef struct
+{
   const MmmPlotDiagram *d;
   const MmmPlotView *v;
+  const MmmPlotBox *obstacles; /* KPI markers and their labels: never to be covered */
+  int n_obstacles;
 } MmmPlotMmdCount;
+
+/* What covering one marker or label costs, in data points: more than any plot has. */
+#define MMM_PLOT_MMD_OBSTACLE_WEIGHT 100000L
 
 static long
 mmm_plot_mmd_count_cb (const MmmPlotRect *box, void *data)
@@ -45,13 +56,15 @@ mmm_plot_mmd_count_cb (const MmmPlotRect *box, void *data)
               }
           }
     }
+  for (int i = 0; i < mc->n_obstacles; i++)
+    {
+      const MmmPlotBox *o = &mc->obstacles[i];
+      if (o->x < box->x + box->width && box->x < o->x + o->w && o->y < box->y + box->height
+          && box->y < o->y + o->h)
+        count += MMM_PLOT_MMD_OBSTACLE_WEIGHT;
+    }
   return count;
 }
-
-typedef struct
-{
-  double x, y, w, h;
-} MmmPlotBox;
 
 static bool
 mmm_plot_box_overlaps (const MmmPlotBox *a, const MmmPlotBox *b)
@@ -59,37 +72,41 @@ mmm_plot_box_overlaps (const MmmPlotBox *a, const MmmPlotBox *b)
   return a->x < b->x + b->w && b->x < a->x + a->w && a->y < b->y + b->h && b->y < a->y + a->h;
 }
 
-/* A KPI label beside its marker: the first of eight positions that stays inside the area
- * and clear of the labels and markers placed before. */
-static void
-mmm_plot_mmd_place_label (MmmPlotCanvas *c, const MmmPlotView *v, const char *text, double px,
-                          double py, MmmPlotBox *placed, int *n_placed)
+/* A KPI label of size w × h beside its marker at (px, py): the first of eight positions (the
+ * four quadrants first) inside the area and clear of the n obstacles; failing that, the inside
+ * position overlapping the fewest; failing that, the first one moved inside the area. */
+static MmmPlotBox
+mmm_plot_mmd_place_label (MmmPlotCanvas *c, const MmmPlotView *v, double w, double h, double px,
+                          double py, const MmmPlotBox *obstacles, int n, int heavy)
 {
-  double w, h, off = mmm_plot_canvas_pt (c, 8.0);
-  mmm_plot_canvas_set_text (c, text, false, c->style->tick_font_pt, true, &w, &h);
+  double off = mmm_plot_canvas_pt (c, 8.0);
   static const double dirs[8][2] = { { 1, -1 },   { 1, 1 },   { -1, -1 }, { -1, 1 },
                                      { 0, -1.4 }, { 0, 1.4 }, { 1.3, 0 }, { -1.3, 0 } };
+  const MmmPlotRect *a = &v->area;
   MmmPlotBox best = { 0 };
-  for (int i = 0; i < 8; i++)
-    {
-      double cx = px + dirs[i][0] * off, cy = py + dirs[i][1] * off;
-      MmmPlotBox b = { dirs[i][0] > 0 ? cx : (dirs[i][0] < 0 ? cx - w : cx - 0.5 * w),
-                       dirs[i][1] > 0 ? cy : (dirs[i][1] < 0 ? cy - h : cy - 0.5 * h), w, h };
-      if (i == 0)
-        best = b;
-      bool inside = b.x >= v->area.x && b.y >= v->area.y && b.x + w <= v->area.x + v->area.width
-                    && b.y + h <= v->area.y + v->area.height;
-      bool clear = true;
-      for (int p = 0; p < *n_placed && clear; p++)
-        clear = !mmm_plot_box_overlaps (&b, &placed[p]);
-      if (inside && clear)
-        {
-          best = b;
+  int best_hits = -1;
+  for (int pass = 0; pass < 2 && best_hits != 0; pass++)
+    for (int i = 0; i < 8; i++)
+      {
+        double cx = px + dirs[i][0] * off, cy = py + dirs[i][1] * off;
+        MmmPlotBox b = { dirs[i][0] > 0 ? cx : (dirs[i][0] < 0 ? cx - w : cx - 0.5 * w),
+                         dirs[i][1] > 0 ? cy : (dirs[i][1] < 0 ? cy - h : cy - 0.5 * h), w, h };
+        bool inside = b.x >= a->x && b.y >= a->y && b.x + w <= a->x + a->width
+                      && b.y + h <= a->y + a->height;
+        /* Second pass: the positions cut at the edge, slid back inside the area. */
+        if (inside == (pass == 1))
+          continue;
+        b.x = fmax (a->x, fmin (b.x, a->x + a->width - w));
+        b.y = fmax (a->y, fmin (b.y, a->y + a->height - h));
+        int hits = 0;
+        for (int p = 0; p < n; p++)
+          hits += mmm_plot_box_overlaps (&b, &obstacles[p]) ? (p == heavy ? 100 : 1) : 0;
+        if (best_hits < 0 || hits < best_hits)
+          best = b, best_hits = hits;
+        if (hits == 0)
           break;
-        }
-    }
-  mmm_plot_canvas_show (c, best.x, best.y, 0.0, 0.0, c->style->foreground, true);
-  placed[(*n_placed)++] = best;
+      }
+  return best;
 }
 
 static void
@@ -114,14 +131,29 @@ mmm_plot_mmd_default_label (const MmmPlotStrings *t, const MmmPlotRun *run, int 
     snprintf (buf, size, "%s", t->kpi_names[m]);
 }
 
+#define MMM_PLOT_MMD_MAX_MARKS 64
+
+/* Where the overlay puts its KPI markers, their labels and the legend. */
+typedef struct
+{
+  MmmPlotBox marks[MMM_PLOT_MMD_MAX_MARKS]; /* every run's markers */
+  int n_marks;
+  char texts[MMM_PLOT_KPI_COUNT][160]; /* the baseline's labels */
+  double w[MMM_PLOT_KPI_COUNT], h[MMM_PLOT_KPI_COUNT];
+  double px[MMM_PLOT_KPI_COUNT], py[MMM_PLOT_KPI_COUNT];
+  MmmPlotBox labels[MMM_PLOT_KPI_COUNT];
+  int n_labels;
+  MmmPlotRect legend;
+} MmmPlotMmdLayout;
+
+/* Draws (paint) every run's markers and records their boxes; measures the baseline's labels. */
 static void
-mmm_plot_mmd_draw_markers (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPlotView *v)
+mmm_plot_mmd_draw_markers (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPlotView *v,
+                           bool paint, MmmPlotMmdLayout *lay)
 {
   cairo_t *cr = c->cr;
   int n_runs = mmm_plot_mmd_n_runs (d);
   double size = mmm_plot_canvas_pt (c, c->style->marker_pt);
-  MmmPlotBox placed[2 * MMM_PLOT_KPI_COUNT];
-  int n_placed = 0;
   /* Markers of every run first, so no marker hides a label. */
   for (int r = n_runs - 1; r >= 0; r--)
     for (int m = 0; m < MMM_PLOT_KPI_COUNT; m++)
@@ -131,6 +163,11 @@ mmm_plot_mmd_draw_markers (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmP
           continue;
         double px, py;
         mmm_plot_view_to_pixel (v, mk->ay_g, mk->n_nm, &px, &py);
+        if (lay->n_marks < MMM_PLOT_MMD_MAX_MARKS)
+          lay->marks[lay->n_marks++]
+              = (MmmPlotBox){ px - 0.6 * size, py - 0.6 * size, 1.2 * size, 1.2 * size };
+        if (!paint)
+          continue;
         MmmPlotRgb fill
             = n_runs > 1 ? mmm_plot_diagram_run_style (d, r).colour : c->style->foreground;
         mmm_plot_mark_path (cr, mmm_plot_mmd_kpi_mark (m), px, py, size);
@@ -144,9 +181,6 @@ mmm_plot_mmd_draw_markers (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmP
         else
           mmm_plot_canvas_rgb (c, c->style->background, 1.0);
         cairo_stroke (cr);
-        if (r == 0 && n_placed < 2 * MMM_PLOT_KPI_COUNT)
-          placed[n_placed++]
-              = (MmmPlotBox){ px - 0.6 * size, py - 0.6 * size, 1.2 * size, 1.2 * size };
       }
   if (n_runs <= 0)
     return;
@@ -157,30 +191,50 @@ mmm_plot_mmd_draw_markers (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmP
       const MmmPlotMarker *mk = &run->markers[m];
       if (!mk->available || !isfinite (mk->ay_g) || !isfinite (mk->n_nm))
         continue;
-      double px, py;
-      char text[160];
-      mmm_plot_view_to_pixel (v, mk->ay_g, mk->n_nm, &px, &py);
-      if (!mmm_plot_view_contains (v, px, py))
+      int i = lay->n_labels;
+      mmm_plot_view_to_pixel (v, mk->ay_g, mk->n_nm, &lay->px[i], &lay->py[i]);
+      if (!mmm_plot_view_contains (v, lay->px[i], lay->py[i]))
         continue;
-      mmm_plot_mmd_default_label (&c->style->strings, run, m, text, sizeof text);
-      if (n_placed < 2 * MMM_PLOT_KPI_COUNT)
-        mmm_plot_mmd_place_label (c, v, text, px, py, placed, &n_placed);
+      mmm_plot_mmd_default_label (&c->style->strings, run, m, lay->texts[i], sizeof lay->texts[i]);
+      mmm_plot_canvas_set_text (c, lay->texts[i], false, c->style->tick_font_pt, true, &lay->w[i],
+                                &lay->h[i]);
+      lay->n_labels++;
     }
 }
 
+/* Places the labels in turn, clear of the markers, the legend (when it has a size) and the
+ * labels before. */
 static void
-mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPlotView *v)
+mmm_plot_mmd_place_labels (MmmPlotCanvas *c, const MmmPlotView *v, MmmPlotMmdLayout *lay)
+{
+  MmmPlotBox obstacles[MMM_PLOT_MMD_MAX_MARKS + 1 + MMM_PLOT_KPI_COUNT];
+  int n = 0, heavy = -1;
+  for (int i = 0; i < lay->n_marks; i++)
+    obstacles[n++] = lay->marks[i];
+  if (lay->legend.width > 0.0)
+    heavy = n, obstacles[n++] = (MmmPlotBox){ lay->legend.x, lay->legend.y, lay->legend.width,
+                                              lay->legend.height };
+  for (int i = 0; i < lay->n_labels; i++)
+    {
+      lay->labels[i] = mmm_plot_mmd_place_label (c, v, lay->w[i], lay->h[i], lay->px[i], lay->py[i],
+                                                 obstacles, n, heavy);
+      obstacles[n++] = lay->labels[i];
+    }
+}
+
+/* The legend's items (texts in texts), terse: the line families only. Returns their number. */
+static int
+mmm_plot_mmd_legend_items (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPlotView *v,
+                           bool terse, MmmPlotLegendItem items[32], char texts[32][256])
 {
   int n_runs = mmm_plot_mmd_n_runs (d);
   if (n_runs == 0)
-    return;
+    return 0;
   bool gradient = mmm_plot_style_uses_gradient (c->style, n_runs);
   const MmmPlotStrings *t = &c->style->strings;
   /* A narrow plot (the compact layout's) has its colour bars for the ranges: the legend
    * names the line families only, so it does not cover half the data. */
-  bool terse = v->area.width < 420.0 * c->s;
-  MmmPlotLegendItem items[32];
-  char texts[32][256]; /* room for translations in a 3-byte UTF-8 script */
+  terse = terse || v->area.width < 420.0 * c->s;
   int n = 0;
   const MmmPlotRun *run0 = &d->runs[0];
   double w = c->style->iso_line_pt;
@@ -289,8 +343,93 @@ mmm_plot_mmd_draw_legend (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPl
             n++;
           }
     }
-  MmmPlotMmdCount mc = { d, v };
-  mmm_plot_legend_draw (c, v, items, n, mmm_plot_mmd_count_cb, &mc);
+  return n;
+}
+
+/* Markers, labels and legend laid out so that the legend covers no marker and no label: it
+ * takes the place covering the fewest data points among those clear of them, shrinks to one
+ * line per family when there is none, and the labels then move clear of it. */
+static void
+mmm_plot_mmd_overlay_layout_run (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPlotView *v,
+                                 bool paint, MmmPlotMmdLayout *lay)
+{
+  memset (lay, 0, sizeof *lay);
+  if (c->style->show_markers)
+    mmm_plot_mmd_draw_markers (c, d, v, paint, lay);
+  mmm_plot_mmd_place_labels (c, v, lay);
+
+  MmmPlotLegendItem items[32];
+  char texts[32][256]; /* room for translations in a 3-byte UTF-8 script */
+  MmmPlotBox obstacles[MMM_PLOT_MMD_MAX_MARKS + MMM_PLOT_KPI_COUNT];
+  int n_obstacles = 0;
+  for (int i = 0; i < lay->n_marks; i++)
+    obstacles[n_obstacles++] = lay->marks[i];
+  for (int i = 0; i < lay->n_labels; i++)
+    obstacles[n_obstacles++] = lay->labels[i];
+  MmmPlotMmdCount mc = { d, v, obstacles, n_obstacles };
+  long score = 0;
+  int n = mmm_plot_mmd_legend_items (c, d, v, false, items, texts);
+  lay->legend = mmm_plot_legend_place (c, v, items, n, mmm_plot_mmd_count_cb, &mc, &score);
+  if (score >= MMM_PLOT_MMD_OBSTACLE_WEIGHT)
+    {
+      long terse_score = 0;
+      int n_terse = mmm_plot_mmd_legend_items (c, d, v, true, items, texts);
+      MmmPlotRect terse
+          = mmm_plot_legend_place (c, v, items, n_terse, mmm_plot_mmd_count_cb, &mc, &terse_score);
+      if (terse_score < score)
+        lay->legend = terse, score = terse_score, n = n_terse;
+      else
+        n = mmm_plot_mmd_legend_items (c, d, v, false, items, texts);
+    }
+  /* Labels the legend still covers move clear of it. */
+  if (score >= MMM_PLOT_MMD_OBSTACLE_WEIGHT)
+    {
+      mmm_plot_mmd_place_labels (c, v, lay);
+      /* A label with no room clear of the legend (its marker under it): a label matters more
+       * than the key, so on so small a plot the legend is left out. */
+      for (int i = 0; i < lay->n_labels; i++)
+        {
+          const MmmPlotBox *b = &lay->labels[i];
+          MmmPlotBox lg = { lay->legend.x, lay->legend.y, lay->legend.width, lay->legend.height };
+          if (mmm_plot_box_overlaps (b, &lg))
+            lay->legend = (MmmPlotRect){ 0 };
+        }
+    }
+  if (!paint)
+    return;
+  for (int i = 0; i < lay->n_labels; i++)
+    {
+      mmm_plot_canvas_set_text (c, lay->texts[i], false, c->style->tick_font_pt, true, NULL, NULL);
+      mmm_plot_canvas_show (c, lay->labels[i].x, lay->labels[i].y, 0.0, 0.0, c->style->foreground,
+                            true);
+    }
+  mmm_plot_legend_paint (c, items, n, lay->legend);
+}
+
+int
+mmm_plot_mmd_overlay_layout (const MmmPlotDiagram *d, const MmmPlotView *view,
+                             const MmmPlotStyle *style, int width, int height, MmmPlotRect *legend,
+                             MmmPlotRect *labels, int max_labels)
+{
+  cairo_surface_t *surface = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t *cr = cairo_create (surface);
+  MmmPlotStyle storage;
+  MmmPlotCanvas c;
+  mmm_plot_canvas_init (&c, cr, style, &storage);
+  MmmPlotView v = mmm_plot_layout_view (MMM_PLOT_KIND_MMD, d, c.style, view, width, height);
+  MmmPlotMmdLayout lay;
+  memset (&lay, 0, sizeof lay);
+  if (mmm_plot_diagram_count_usable (d) >= 2)
+    mmm_plot_mmd_overlay_layout_run (&c, d, &v, false, &lay);
+  if (legend)
+    *legend = lay.legend;
+  int n = 0;
+  for (; n < lay.n_labels && n < max_labels; n++)
+    labels[n] = (MmmPlotRect){ lay.labels[n].x, lay.labels[n].y, lay.labels[n].w, lay.labels[n].h };
+  mmm_plot_canvas_clear (&c);
+  cairo_destroy (cr);
+  cairo_surface_destroy (surface);
+  return lay.n_labels;
 }
 
 void
@@ -306,9 +445,8 @@ mmm_plot_draw_mmd_overlay (const MmmPlotDiagram *d, const MmmPlotView *view,
   mmm_plot_axes_clip (&c, &v);
   if (mmm_plot_diagram_count_usable (d) >= 2)
     {
-      if (c.style->show_markers)
-        mmm_plot_mmd_draw_markers (&c, d, &v);
-      mmm_plot_mmd_draw_legend (&c, d, &v);
+      MmmPlotMmdLayout lay;
+      mmm_plot_mmd_overlay_layout_run (&c, d, &v, true, &lay);
     }
   cairo_restore (cr);
   mmm_plot_canvas_clear (&c);

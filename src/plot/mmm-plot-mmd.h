@@ -35,5 +35,11 @@ void mmm_plot_draw_mmd_overlay (const MmmPlotDiagram *d, const MmmPlotView *view
 void mmm_plot_draw_mmd (const MmmPlotDiagram *d, const MmmPlotView *view, const MmmPlotStyle *style,
                         cairo_t *cr, int width, int height);
 
+/* Where the overlay puts its legend (legend, {0} when none) and the baseline's KPI labels
+ * (up to max_labels in labels), in the page's user units. Returns the number of labels. */
+int mmm_plot_mmd_overlay_layout (const MmmPlotDiagram *d, const MmmPlotView *view,
+                                 const MmmPlotStyle *style, int width, int height,
+                                 MmmPlotRect *legend, MmmPlotRect *labels, int max_labels);
+
 /* The short English name of a KPI marker ("Limit", "Max steady state", ...). */
 const char *mmm_plot_kpi_name (MmmPlotKpi kpi);

@@ -110,6 +110,31 @@ mmm_plot_nice_step (double span, int target)
   return 10.0 * decade;
 }
 
+int
+mmm_plot_tick_count (double lo, double hi, double step)
+{
+  if (!isfinite (lo) || !isfinite (hi) || !isfinite (step) || step <= 0.0 || hi < lo)
+    return 0;
+  double first = ceil (lo / step - 1e-6), last = floor (hi / step + 1e-6);
+  return last >= first ? (int)fmin (last - first + 1.0, 1e6) : 0;
+}
+
+double
+mmm_plot_nice_step_min (double lo, double hi, int target, int min_ticks)
+{
+  double step = mmm_plot_nice_step (hi - lo, target);
+  /* Each larger target gives the same or the next smaller nice step. */
+  for (int t = target < 1 ? 1 : target; t < target + 64; t++)
+    {
+      double next = mmm_plot_nice_step (hi - lo, t);
+      if (next < step)
+        step = next;
+      if (mmm_plot_tick_count (lo, hi, step) >= min_ticks)
+        break;
+    }
+  return step;
+}
+
 /* Pads [*lo, *hi] and rounds it outwards to multiples of a nice step. */
 static void
 mmm_plot_view_nice_range (double *lo, double *hi, double pad)

@@ -69,6 +69,13 @@ bool mmm_plot_view_contains (const MmmPlotView *view, double px, double py);
 /* A tick step from {1, 2, 2.5, 5} × 10^k that splits span into about target (≥ 1) intervals. */
 double mmm_plot_nice_step (double span, int target);
 
+/* A nice step for ticks over [lo, hi] aiming at target ticks, made smaller until at least
+ * min_ticks multiples of it lie in [lo, hi] (a narrow axis still gets a few labels). */
+double mmm_plot_nice_step_min (double lo, double hi, int target, int min_ticks);
+
+/* How many multiples of step lie in [lo, hi]. */
+int mmm_plot_tick_count (double lo, double hi, double step);
+
 /* The pointer over a plot, for the crosshair and its read-out. */
 typedef struct
 {

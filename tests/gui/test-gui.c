@@ -221,10 +221,19 @@ test_screenshot_shows_diagram (MmmWindow *window, const char *name)
       cairo_surface_destroy (shot);
       return;
     }
-  /* The toplevel includes the client-side decoration's border. */
+  test_window_fits_screen (window);
+  /* The PNG is the window's frame: header bar and content, no shadow. */
+  GdkRectangle frame;
+  mmm_screenshot_get_frame (GTK_WIDGET (window), &frame);
+  CHECK (cairo_image_surface_get_width (shot) == frame.width
+             && cairo_image_surface_get_height (shot) == frame.height,
+         "screenshot %d×%d, frame %d×%d", cairo_image_surface_get_width (shot),
+         cairo_image_surface_get_height (shot), frame.width, frame.height);
   CHECK (abs (cairo_image_surface_get_width (shot) - TEST_WIDTH) <= 24, "width %d",
          cairo_image_surface_get_width (shot));
   gtk_widget_translate_coordinates (plot, GTK_WIDGET (window), 0, 0, &rect.x, &rect.y);
+  rect.x -= frame.x;
+  rect.y -= frame.y;
   rect.width = gtk_widget_get_allocated_width (plot);
   rect.height = gtk_widget_get_allocated_height (plot);
   test_count_colours (shot, rect, &reds, &greens, &blues);
@@ -237,6 +246,51 @@ test_screenshot_shows_diagram (MmmWindow *window, const char *name)
       test_save_failure_image (shot, failed);
     }
   cairo_surface_destroy (shot);
+}
+
+void
+test_window_fits_screen (MmmWindow *window)
+{
+  GtkWidget *widget = GTK_WIDGET (window);
+  GdkRectangle frame;
+
+  /* A 1366×768 laptop: the frame (header bar included) fits the screen, and
+   * the toplevel's allocation adds at most the CSD shadow / resize border. */
+  gtk_container_check_resize (GTK_CONTAINER (widget));
+  mmm_screenshot_get_frame (widget, &frame);
+  int shadow = gtk_widget_get_allocated_height (widget) - frame.height;
+  CHECK (frame.height <= TEST_HEIGHT, "window is %d px tall with its header bar", frame.height);
+  CHECK (frame.width <= TEST_WIDTH, "window is %d px wide", frame.width);
+  CHECK (shadow >= 0 && shadow <= 2 * 24, "toplevel %d px tall for a %d px frame",
+         gtk_widget_get_allocated_height (widget), frame.height);
+}
+
+static void
+test_find_menu_button (GtkWidget *widget, gpointer data)
+{
+  GtkWidget **found = data;
+
+  if (GTK_IS_MENU_BUTTON (widget) && gtk_menu_button_get_menu_model (GTK_MENU_BUTTON (widget)))
+    *found = widget;
+}
+
+/* F10's action (win.show-menu) opens the primary menu and closes it again. */
+static void
+test_show_menu (MmmWindow *window)
+{
+  GtkWidget *button = NULL;
+
+  gtk_container_foreach (GTK_CONTAINER (gtk_window_get_titlebar (GTK_WINDOW (window))),
+                         test_find_menu_button, &button);
+  CHECK (button != NULL, "no primary menu button");
+  if (button == NULL)
+    return;
+  g_action_group_activate_action (G_ACTION_GROUP (window), "show-menu", NULL);
+  test_pump (0.1);
+  CHECK (gtk_toggle_button_get_active (GTK_TOGGLE_BUTTON (button)), "show-menu did not open it");
+  g_action_group_activate_action (G_ACTION_GROUP (window), "show-menu", NULL);
+  test_pump (0.1);
+  CHECK (!gtk_toggle_button_get_active (GTK_TOGGLE_BUTTON (button)), "show-menu did not close it");
 }
 
 char *
@@ -604,11 +658,14 @@ main (int argc, char **argv)
 
   state.window = mmm_window_new (NULL);
   g_object_ref_sink (state.window);
-  gtk_window_set_default_size (GTK_WINDOW (state.window), TEST_WIDTH, TEST_HEIGHT);
+  mmm_screenshot_set_outer_size (GTK_WINDOW (state.window), TEST_WIDTH, TEST_HEIGHT);
   g_signal_connect (state.window, "result-changed", G_CALLBACK (test_result_changed_cb), &state);
   g_signal_connect (state.window, "run-failed", G_CALLBACK (test_run_failed_cb), &state);
   gtk_widget_show (GTK_WIDGET (state.window));
   test_pump (0.3);
+  test_window_fits_screen (state.window);
+  if (!locale_mode)
+    test_show_menu (state.window);
 
   int failures = locale_mode ? test_locale_scenario (&state, setup_path)
                              : test_main_scenario (&state, setup_path);

@@ -42,6 +42,8 @@ void test_save_failure_image (cairo_surface_t *surface, const char *name);
 char *test_output_path (const char *name);
 /* Saves a screenshot as name and checks the N–Ay diagram's gradients in it. */
 void test_screenshot_shows_diagram (MmmWindow *window, const char *name);
+/* Checks that the window's frame, header bar included, fits TEST_WIDTH × TEST_HEIGHT. */
+void test_window_fits_screen (MmmWindow *window);
 
 /* test-gui-sidecar.c */
 void test_sidecar_scenario (TestState *state);

@@ -433,6 +433,46 @@ test_compact (void)
   mmm_plot_synth_clear (&synth);
 }
 
+/* A narrow page (a GUI at 1366 × 768): at least three labelled x ticks, and the legend
+ * covers no KPI label, none of which is cut at the plot's edge. */
+static void
+test_narrow_layout (void)
+{
+  MmmPlotSynth synth;
+  MMM_CHECK (mmm_plot_synth_init (&synth, 41, 33, 25.0, 1.0));
+  MmmPlotDiagram d = { .runs = &synth.run, .n_runs = 1 };
+  MmmPlotStyle style;
+  mmm_plot_style_init (&style);
+  const int widths[] = { 360, 460, 1280 };
+  for (unsigned k = 0; k < sizeof widths / sizeof widths[0]; k++)
+    {
+      int w = widths[k], h = 620;
+      MmmPlotView v;
+      mmm_plot_view_init (&v);
+      mmm_plot_mmd_autoscale (&d, &v);
+      MmmPlotView lv = mmm_plot_layout_view (MMM_PLOT_KIND_MMD, &d, &style, &v, w, h);
+      double ticks[64];
+      int n_ticks = mmm_plot_axes_x_tick_labels (&lv, &style, ticks, 64);
+      MMM_CHECK_MSG (n_ticks >= 3, "width %d: %d x tick labels", w, n_ticks);
+      MmmPlotRect legend, labels[MMM_PLOT_KPI_COUNT];
+      int n
+          = mmm_plot_mmd_overlay_layout (&d, &v, &style, w, h, &legend, labels, MMM_PLOT_KPI_COUNT);
+      MMM_CHECK_MSG (n >= 3, "width %d: %d labels", w, n);
+      MMM_CHECK_MSG (w < 1000 || legend.width > 0.0, "width %d: no legend", w);
+      for (int i = 0; i < n; i++)
+        {
+          const MmmPlotRect *r = &labels[i];
+          bool hit = r->x < legend.x + legend.width && legend.x < r->x + r->width
+                     && r->y < legend.y + legend.height && legend.y < r->y + r->height;
+          MMM_CHECK_MSG (!hit, "width %d: legend covers label %d", w, i);
+          MMM_CHECK_MSG (r->x >= lv.area.x - 0.5
+                             && r->x + r->width <= lv.area.x + lv.area.width + 0.5,
+                         "width %d: label %d cut", w, i);
+        }
+    }
+  mmm_plot_synth_clear (&synth);
+}
+
 /* The target is well under 100 ms on an idle machine (about 40 ms measured). The check takes
  * the best of three and allows 200 ms, so a loaded build machine does not fail the suite while
  * a regression by a factor of several still does. */
@@ -462,6 +502,7 @@ main (void)
   test_overlay ();
   test_pictures ();
   test_compact ();
+  test_narrow_layout ();
   test_bench ();
   test_release_fonts ();
   return mmm_test_finish ();

@@ -16,6 +16,9 @@ test_nice_step (void)
   MMM_CHECK (mmm_plot_nice_step (NAN, 5) == 1.0);
   MMM_CHECK (mmm_plot_nice_step (-3.0, 5) == 1.0);
   MMM_CHECK (mmm_plot_nice_step (0.0, 5) == 1.0);
+  /* A narrow axis still gets three ticks: 2.5 over [-1.4, 1.4] would give only 0. */
+  MMM_CHECK (mmm_plot_tick_count (-1.4, 1.4, mmm_plot_nice_step_min (-1.4, 1.4, 2, 3)) >= 3);
+  MMM_CHECK (mmm_plot_tick_count (-80, 80, mmm_plot_nice_step_min (-80, 80, 2, 3)) >= 3);
   /* Every step is {1, 2, 2.5, 5} × 10^k. */
   for (double span = 1e-4; span < 1e6; span *= 1.37)
     for (int target = 1; target < 20; target += 3)
