@@ -15,7 +15,7 @@ mmm_plot_strings_translate (MmmPlotStrings *strings)
     .mmd_x_label = _("Lateral acceleration <i>A</i><sub>y</sub> (g)"),
     .mmd_y_label = _("Yaw moment <i>N</i> (N·m)"),
     .mmd_y2_label = _("Yaw moment coefficient <i>C</i><sub>N</sub>"),
-    .mmd_subtitle = _("constant speed, free rolling"),
+    .mmd_subtitle = _("constant speed"),
     .overlay = _("overlay"),
     /* TRANSLATORS: after a number: "3 runs" */
     .runs = _("runs"),

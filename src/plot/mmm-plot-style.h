@@ -29,7 +29,7 @@ typedef struct
   const char *mmd_x_label;             /* markup */
   const char *mmd_y_label;             /* markup */
   const char *mmd_y2_label;            /* markup: the C_N axis */
-  const char *mmd_subtitle;            /* "constant speed, free rolling", after the speed */
+  const char *mmd_subtitle;            /* "constant speed", after the speed */
   const char *overlay;                 /* "overlay", appended when runs are overlaid */
   const char *runs;                    /* "runs", after their count when speeds differ */
   const char *speed_unit;              /* "km/h" */
