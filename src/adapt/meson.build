@@ -23,3 +23,15 @@ mmm_adapt_dep = declare_dependency(
   include_directories: include_directories('.'),
   dependencies: [mmm_core_dep, mmm_plot_dep, m_dep],
 )
+
+# The grid run on several threads (pthreads; the core stays thread-free), for
+# mmm-cli, the GUI and tests/cli: a library of its own, outside mmm-adapt, so
+# that only its users link pthreads.
+mmm_parallel_lib = static_library('mmm-parallel', 'mmm-parallel.c',
+  dependencies: [mmm_core_dep, threads_dep],
+)
+mmm_parallel_dep = declare_dependency(
+  link_with: mmm_parallel_lib,
+  include_directories: include_directories('.'),
+  dependencies: [mmm_core_dep, threads_dep],
+)

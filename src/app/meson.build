@@ -61,8 +61,8 @@ mmm_app_c_args = [
 
 mmm_app_inc = include_directories('.', '..')
 
-# cli-parallel: the grid's lines on every core, shared with mmm-cli (GLib-free).
-mmm_app_deps = [mmm_gtk_dep, mmm_adapt_dep, mmm_cli_parallel_dep, mmm_core_dep, mmm_plot_dep,
+# mmm-parallel (src/adapt): the grid's lines on every core, shared with mmm-cli (GLib-free).
+mmm_app_deps = [mmm_gtk_dep, mmm_adapt_dep, mmm_parallel_dep, mmm_core_dep, mmm_plot_dep,
                 mmm_tir_dep, threads_dep, m_dep,
                 # the Study window's KPI names and variant KPIs, shared with mmm-cli study
                 mmm_cli_study_dep]

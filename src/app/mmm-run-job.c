@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "mmm-gerror.h"
-#include "cli-parallel.h"
+#include "mmm-parallel.h"
 #include "mmm-run.h"
 
 /* Seconds between two progress reports: 10 a second keeps the bar smooth
@@ -131,8 +131,7 @@ mmm_run_job_solve_grid (const MmmSolver *solver, const MmmSimulation *sim,
                         const MmmRunOptions *options, MmmGrid **grid, MmmError *error,
                         void *user_data)
 {
-  return mmm_cli_parallel_grid_run (solver, sim, options, (int)g_get_num_processors (), grid,
-                                    error);
+  return mmm_parallel_grid_run (solver, sim, options, (int)g_get_num_processors (), grid, error);
 }
 
 static void

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "cli-parallel.h"
+#include "mmm-parallel.h"
 #include "mmm-gerror.h"
 
 /* Ten reports a second keep the bar moving without flooding the main loop
@@ -225,8 +225,7 @@ mmm_study_job_solve_grid (const MmmSolver *solver, const MmmSimulation *sim,
                           const MmmRunOptions *options, MmmGrid **grid, MmmError *error,
                           void *user_data)
 {
-  return mmm_cli_parallel_grid_run (solver, sim, options, (int)g_get_num_processors (), grid,
-                                    error);
+  return mmm_parallel_grid_run (solver, sim, options, (int)g_get_num_processors (), grid, error);
 }
 
 /* One variant into its slot, as cli-study-run.c does (without the plot runs:

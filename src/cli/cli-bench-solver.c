@@ -1,12 +1,12 @@
 /* mmm-cli bench, solver part: the seed tool's default grid and a fine grid on
  * the bundled car, timed on the calling thread, and the fine grid on two
- * threads (cli-parallel.h). */
+ * threads (mmm-parallel.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
-#include "cli-parallel.h"
+#include "mmm-parallel.h"
 #include "mmm-cli.h"
 #include "mmm-data-path.h"
 #include "mmm-grid.h"
@@ -82,7 +82,7 @@ mmm_cli_bench_grid (FILE *out, const char *label, const MmmSolver *solver, const
       mmm_grid_free (grid);
       grid = NULL;
       double t0 = mmm_cli_bench_now ();
-      if (mmm_cli_parallel_grid_run (solver, sim, NULL, n_threads, &grid, &error) != MMM_OK)
+      if (mmm_parallel_grid_run (solver, sim, NULL, n_threads, &grid, &error) != MMM_OK)
         {
           char buf[2048];
           fprintf (out, "  %s: %s\n", label, mmm_error_format (&error, buf, sizeof buf));

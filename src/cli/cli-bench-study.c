@@ -5,7 +5,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "cli-parallel.h"
+#include "mmm-parallel.h"
 #include "cli-study.h"
 #include "mmm-cli.h"
 #include "mmm-data-path.h"
@@ -44,7 +44,7 @@ mmm_cli_bench_study (FILE *out)
       free (study);
       return 1;
     }
-  int threads = mmm_cli_parallel_online_cpus ();
+  int threads = mmm_parallel_online_cpus ();
   MmmCliStudyResult result;
   double start = mmm_cli_bench_study_now ();
   clock_t cpu_start = clock ();

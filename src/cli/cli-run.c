@@ -6,7 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli-parallel.h"
+#include "mmm-parallel.h"
 #include "mmm-auto-range.h"
 #include "cli-plots.h"
 #include "cli-run-output.h"
@@ -128,7 +128,7 @@ mmm_cli_run_main (int argc, char **argv)
   const char *setup_path = NULL, *out_dir = "out";
   double speed_kph = 0;
   bool quiet = false, have_delta = false, have_beta = false, auto_range = false;
-  int n_threads = mmm_cli_parallel_online_cpus ();
+  int n_threads = mmm_parallel_online_cpus ();
   MmmCliPlotOptions plots;
   mmm_cli_plot_options_init (&plots);
   int plot_arg;
@@ -186,10 +186,10 @@ mmm_cli_run_main (int argc, char **argv)
         {
           char *end;
           long t = strtol (argv[++i], &end, 10);
-          if (*end != '\0' || t < 1 || t > MMM_CLI_PARALLEL_MAX_THREADS)
+          if (*end != '\0' || t < 1 || t > MMM_PARALLEL_MAX_THREADS)
             {
               fprintf (stderr, "mmm-cli run: --threads needs a whole number from 1 to %d\n",
-                       MMM_CLI_PARALLEL_MAX_THREADS);
+                       MMM_PARALLEL_MAX_THREADS);
               return 2;
             }
           n_threads = (int)t;
@@ -276,7 +276,7 @@ mmm_cli_run_main (int argc, char **argv)
   bool show = !quiet && isatty (fileno (stderr));
   MmmCliProgress progress = { "grid", -1 };
   MmmRunOptions options = { show ? mmm_cli_run_progress_cb : NULL, &progress };
-  if (mmm_cli_parallel_grid_run (&solver, sim, &options, n_threads, &grid, &error) != MMM_OK)
+  if (mmm_parallel_grid_run (&solver, sim, &options, n_threads, &grid, &error) != MMM_OK)
     {
       status = mmm_cli_run_fail (&error);
       goto out;

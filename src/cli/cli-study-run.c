@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli-parallel.h"
+#include "mmm-parallel.h"
 #include "cli-study.h"
 #include "mmm-adapt-plot.h"
 
@@ -125,9 +125,9 @@ mmm_cli_study_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_thre
   pthread_cond_init (&pool.wake, NULL);
   if (n_threads > result->n_variants)
     n_threads = result->n_variants;
-  if (n_threads > MMM_CLI_PARALLEL_MAX_THREADS)
-    n_threads = MMM_CLI_PARALLEL_MAX_THREADS;
-  pthread_t threads[MMM_CLI_PARALLEL_MAX_THREADS];
+  if (n_threads > MMM_PARALLEL_MAX_THREADS)
+    n_threads = MMM_PARALLEL_MAX_THREADS;
+  pthread_t threads[MMM_PARALLEL_MAX_THREADS];
   int started = 0;
   pthread_mutex_lock (&pool.lock);
   for (int t = 0; t < n_threads && n_threads > 1; t++)

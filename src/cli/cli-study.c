@@ -7,7 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli-parallel.h"
+#include "mmm-parallel.h"
 #include "cli-study.h"
 #include "mmm-cli.h"
 
@@ -152,7 +152,7 @@ int
 mmm_cli_study_main (int argc, char **argv)
 {
   const char *study_path = NULL, *out_dir = NULL;
-  int n_threads = mmm_cli_parallel_online_cpus ();
+  int n_threads = mmm_parallel_online_cpus ();
   bool quiet = false, plots = true;
   for (int i = 1; i < argc; i++)
     {
@@ -173,10 +173,10 @@ mmm_cli_study_main (int argc, char **argv)
         {
           char *end;
           long t = strtol (argv[++i], &end, 10);
-          if (*end != '\0' || t < 1 || t > MMM_CLI_PARALLEL_MAX_THREADS)
+          if (*end != '\0' || t < 1 || t > MMM_PARALLEL_MAX_THREADS)
             {
               fprintf (stderr, "mmm-cli study: --threads needs a whole number from 1 to %d\n",
-                       MMM_CLI_PARALLEL_MAX_THREADS);
+                       MMM_PARALLEL_MAX_THREADS);
               return 2;
             }
           n_threads = (int)t;

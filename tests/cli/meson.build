@@ -18,6 +18,6 @@ test('golden-fsae', find_program('test-golden.sh'),
   env: mmm_test_env, depends: [mmm_cli, golden_compare], suite: 'golden',
   timeout: 120)
 
-test('cli-parallel', executable('test-cli-parallel', 'test-parallel.c',
-    dependencies: [mmm_cli_parallel_dep, mmm_core_dep], include_directories: mmm_test_inc),
+test('parallel', executable('test-parallel', 'test-parallel.c',
+    dependencies: [mmm_parallel_dep, mmm_core_dep], include_directories: mmm_test_inc),
   env: mmm_test_env, suite: 'unit')

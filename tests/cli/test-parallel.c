@@ -1,4 +1,4 @@
-/* cli-parallel.h: a grid solved on several threads is bit for bit the serial
+/* mmm-parallel.h: a grid solved on several threads is bit for bit the serial
  * mmm_grid_run's (every byte of every point, and the totals), whatever the
  * thread count; progress is reported on the calling thread only, ends at 1
  * and never goes back; a progress callback asking to stop cancels the run
@@ -10,7 +10,7 @@
 #include <pthread.h>
 #include <string.h>
 
-#include "cli-parallel.h"
+#include "mmm-parallel.h"
 #include "mmm-grid.h"
 #include "mmm-setup-yaml.h"
 #include "mmm-solver.h"
@@ -87,7 +87,7 @@ main (void)
       MmmTestProgress progress = { .caller = pthread_self () };
       MmmRunOptions options = { mmm_test_progress_cb, &progress };
       MmmGrid *grid = NULL;
-      MMM_CHECK (mmm_cli_parallel_grid_run (&solver, sim, &options, counts[c], &grid, &error)
+      MMM_CHECK (mmm_parallel_grid_run (&solver, sim, &options, counts[c], &grid, &error)
                  == MMM_OK);
       MMM_CHECK_MSG (grid != NULL && mmm_test_grids_equal (grid, serial),
                      "%d threads: not the serial grid", counts[c]);
@@ -105,7 +105,7 @@ main (void)
       MmmTestProgress progress = { .caller = pthread_self (), .stop_at = stop };
       MmmRunOptions options = { mmm_test_progress_cb, &progress };
       MmmGrid *grid = (MmmGrid *)&progress; /* must be reset */
-      MmmStatus status = mmm_cli_parallel_grid_run (&solver, sim, &options, 2, &grid, &error);
+      MmmStatus status = mmm_parallel_grid_run (&solver, sim, &options, 2, &grid, &error);
       MMM_CHECK (!progress.off_thread);
       /* How many reports a run makes depends on scheduling: on a loaded
        * machine the workers may finish every line before the calling thread
@@ -128,9 +128,9 @@ main (void)
   MmmSimulation bad = *sim;
   bad.beta_step_deg = 0;
   MmmGrid *grid = (MmmGrid *)&bad;
-  MMM_CHECK (mmm_cli_parallel_grid_run (&solver, &bad, NULL, 2, &grid, &error) == MMM_ERROR_RANGE);
+  MMM_CHECK (mmm_parallel_grid_run (&solver, &bad, NULL, 2, &grid, &error) == MMM_ERROR_RANGE);
   MMM_CHECK (grid == NULL && strcmp (error.field, "beta") == 0);
-  MMM_CHECK (mmm_cli_parallel_online_cpus () >= 1);
+  MMM_CHECK (mmm_parallel_online_cpus () >= 1);
 
   free (model);
   mmm_setup_clear (&setup);

@@ -1,4 +1,4 @@
-/* A grid run on several threads for mmm-cli (pthreads; the core stays
+/* A grid run on several threads for mmm-cli and the GUI (pthreads; the core stays
  * thread-free, STYLE.md).
  *
  * The iso-δ lines of a grid are independent (mmm-grid.h): workers take line
@@ -15,10 +15,10 @@
 #include "mmm-solver.h"
 
 /* Upper limit on n_threads (more are clamped to it). */
-#define MMM_CLI_PARALLEL_MAX_THREADS 64
+#define MMM_PARALLEL_MAX_THREADS 64
 
 /* Processors online (sysconf), at least 1. */
-int mmm_cli_parallel_online_cpus (void);
+int mmm_parallel_online_cpus (void);
 
 /* mmm_grid_run with n_threads workers: the same arguments, result and errors.
  * n_threads <= 1 runs serially on the calling thread (mmm_grid_run itself).
@@ -28,6 +28,6 @@ int mmm_cli_parallel_online_cpus (void);
  * solver is shared read-only by the workers (mmm-solver.h: solving is pure).
  * When a thread cannot be started the run continues on those that did (at
  * least the calling thread's own worker, so it never fails for that). */
-MmmStatus mmm_cli_parallel_grid_run (const MmmSolver *solver, const MmmSimulation *sim,
-                                     const MmmRunOptions *options, int n_threads, MmmGrid **grid,
-                                     MmmError *error);
+MmmStatus mmm_parallel_grid_run (const MmmSolver *solver, const MmmSimulation *sim,
+                                 const MmmRunOptions *options, int n_threads, MmmGrid **grid,
+                                 MmmError *error);

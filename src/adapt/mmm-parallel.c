@@ -1,5 +1,5 @@
-/* A grid run on several threads, see cli-parallel.h. */
-#include "cli-parallel.h"
+/* A grid run on several threads, see mmm-parallel.h. */
+#include "mmm-parallel.h"
 
 #include <pthread.h>
 #include <stdatomic.h>
@@ -17,19 +17,19 @@ typedef struct
   pthread_cond_t wake;  /* a line finished or a worker ended */
   int done;             /* lines finished */
   int running;          /* workers not yet ended */
-} MmmCliParallelRun;
+} MmmParallelRun;
 
 int
-mmm_cli_parallel_online_cpus (void)
+mmm_parallel_online_cpus (void)
 {
   long n = sysconf (_SC_NPROCESSORS_ONLN);
-  return n >= 1 ? (n > MMM_CLI_PARALLEL_MAX_THREADS ? MMM_CLI_PARALLEL_MAX_THREADS : (int)n) : 1;
+  return n >= 1 ? (n > MMM_PARALLEL_MAX_THREADS ? MMM_PARALLEL_MAX_THREADS : (int)n) : 1;
 }
 
 static void *
-mmm_cli_parallel_worker (void *data)
+mmm_parallel_worker (void *data)
 {
-  MmmCliParallelRun *run = data;
+  MmmParallelRun *run = data;
   int n = run->grid->n_delta;
   while (!atomic_load (&run->cancel))
     {
@@ -54,7 +54,7 @@ mmm_cli_parallel_worker (void *data)
  * finished lines until every worker has ended. Returns false when the
  * progress callback asked to stop. */
 static bool
-mmm_cli_parallel_wait (MmmCliParallelRun *run, MmmProgressFunc progress, void *progress_data)
+mmm_parallel_wait (MmmParallelRun *run, MmmProgressFunc progress, void *progress_data)
 {
   int n = run->grid->n_delta, reported = 0;
   bool go_on = true;
@@ -87,8 +87,8 @@ mmm_cli_parallel_wait (MmmCliParallelRun *run, MmmProgressFunc progress, void *p
 /* The serial loop of mmm_grid_run on a prepared grid, for when no worker
  * could be started. */
 static bool
-mmm_cli_parallel_serial (const MmmSolver *solver, MmmGrid *grid, MmmProgressFunc progress,
-                         void *progress_data)
+mmm_parallel_serial (const MmmSolver *solver, MmmGrid *grid, MmmProgressFunc progress,
+                     void *progress_data)
 {
   for (int j = 0; j < grid->n_delta; j++)
     {
@@ -100,14 +100,13 @@ mmm_cli_parallel_serial (const MmmSolver *solver, MmmGrid *grid, MmmProgressFunc
 }
 
 MmmStatus
-mmm_cli_parallel_grid_run (const MmmSolver *solver, const MmmSimulation *sim,
-                           const MmmRunOptions *options, int n_threads, MmmGrid **out,
-                           MmmError *error)
+mmm_parallel_grid_run (const MmmSolver *solver, const MmmSimulation *sim,
+                       const MmmRunOptions *options, int n_threads, MmmGrid **out, MmmError *error)
 {
   if (n_threads <= 1)
     return mmm_grid_run (solver, sim, options, out, error);
-  if (n_threads > MMM_CLI_PARALLEL_MAX_THREADS)
-    n_threads = MMM_CLI_PARALLEL_MAX_THREADS;
+  if (n_threads > MMM_PARALLEL_MAX_THREADS)
+    n_threads = MMM_PARALLEL_MAX_THREADS;
   *out = NULL;
   MmmGrid *grid = NULL;
   MmmStatus status = mmm_grid_prepare (solver, sim, &grid, error);
@@ -119,17 +118,17 @@ mmm_cli_parallel_grid_run (const MmmSolver *solver, const MmmSimulation *sim,
   if (n_threads > grid->n_delta)
     n_threads = grid->n_delta;
 
-  MmmCliParallelRun run = { .solver = solver, .grid = grid };
+  MmmParallelRun run = { .solver = solver, .grid = grid };
   atomic_init (&run.next_line, 0);
   atomic_init (&run.cancel, false);
   pthread_mutex_init (&run.lock, NULL);
   pthread_cond_init (&run.wake, NULL);
-  pthread_t threads[MMM_CLI_PARALLEL_MAX_THREADS];
+  pthread_t threads[MMM_PARALLEL_MAX_THREADS];
   int started = 0;
   pthread_mutex_lock (&run.lock);
   for (int t = 0; t < n_threads; t++)
     {
-      if (pthread_create (&threads[started], NULL, mmm_cli_parallel_worker, &run) != 0)
+      if (pthread_create (&threads[started], NULL, mmm_parallel_worker, &run) != 0)
         break;
       started++;
       run.running++;
@@ -138,10 +137,10 @@ mmm_cli_parallel_grid_run (const MmmSolver *solver, const MmmSimulation *sim,
 
   bool go_on;
   if (started == 0)
-    go_on = mmm_cli_parallel_serial (solver, grid, progress, progress_data);
+    go_on = mmm_parallel_serial (solver, grid, progress, progress_data);
   else
     {
-      go_on = mmm_cli_parallel_wait (&run, progress, progress_data);
+      go_on = mmm_parallel_wait (&run, progress, progress_data);
       for (int t = 0; t < started; t++)
         pthread_join (threads[t], NULL);
     }
