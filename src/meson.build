@@ -28,21 +28,9 @@ mmm_cli_sources = files(
   'cli/cli-bench-study.c',
 )
 
-# A study's variants on a thread pool, its CSV and plots: a library too, so
-# that tests/study links it.
-mmm_cli_study_lib = static_library('mmm-cli-study',
-  'cli/cli-study-run.c', 'cli/cli-study-kpi.c', 'cli/cli-study-csv.c', 'cli/cli-study-plots.c',
-  dependencies: [mmm_adapt_dep, mmm_parallel_dep, threads_dep],
-)
-mmm_cli_study_dep = declare_dependency(
-  link_with: mmm_cli_study_lib,
-  include_directories: include_directories('cli'),
-  dependencies: [mmm_adapt_dep, mmm_parallel_dep, threads_dep],
-)
-
 mmm_cli = executable('mmm-cli', mmm_cli_sources,
   dependencies: [mmm_adapt_dep, mmm_core_dep, mmm_plot_dep, mmm_tir_dep, mmm_parallel_dep,
-                 dependency('fontconfig'), mmm_cli_study_dep],
+                 dependency('fontconfig'), mmm_study_runner_dep],
   include_directories: include_directories('.', 'cli'),
   install: true,
 )

@@ -35,3 +35,16 @@ mmm_parallel_dep = declare_dependency(
   include_directories: include_directories('.'),
   dependencies: [mmm_core_dep, threads_dep],
 )
+
+# A study's variants on a thread pool, their KPIs, study.csv and plots
+# (mmm-study-runner.h): for mmm-cli study and bench, the GUI's Study window
+# and tests/study. Plain C11 + pthreads, no GLib.
+mmm_study_runner_lib = static_library('mmm-study-runner',
+  'mmm-study-run.c', 'mmm-study-kpi.c', 'mmm-study-csv.c', 'mmm-study-plots.c',
+  dependencies: [mmm_adapt_dep, mmm_parallel_dep, threads_dep],
+)
+mmm_study_runner_dep = declare_dependency(
+  link_with: mmm_study_runner_lib,
+  include_directories: include_directories('.'),
+  dependencies: [mmm_adapt_dep, mmm_parallel_dep, threads_dep],
+)

@@ -65,7 +65,7 @@ mmm_app_inc = include_directories('.', '..')
 mmm_app_deps = [mmm_gtk_dep, mmm_adapt_dep, mmm_parallel_dep, mmm_core_dep, mmm_plot_dep,
                 mmm_tir_dep, threads_dep, m_dep,
                 # the Study window's KPI names and variant KPIs, shared with mmm-cli study
-                mmm_cli_study_dep]
+                mmm_study_runner_dep]
 
 mmm_app_lib = static_library('mmm-app', mmm_app_sources,
   c_args: mmm_app_c_args,

@@ -16,7 +16,7 @@ struct _MmmStudyResult
   GObject parent_instance;
 
   MmmStudy study;
-  MmmCliStudyResult run; /* run.study and run.sweep point into study */
+  MmmStudyRunnerResult run; /* run.study and run.sweep point into study */
 };
 
 G_DEFINE_FINAL_TYPE (MmmStudyResult, mmm_study_result, G_TYPE_OBJECT)
@@ -26,7 +26,7 @@ mmm_study_result_finalize (GObject *object)
 {
   MmmStudyResult *self = MMM_STUDY_RESULT (object);
 
-  mmm_cli_study_result_clear (&self->run);
+  mmm_study_runner_result_clear (&self->run);
   mmm_study_clear (&self->study);
   G_OBJECT_CLASS (mmm_study_result_parent_class)->finalize (object);
 }
@@ -91,7 +91,7 @@ mmm_study_result_get_value (MmmStudyResult *self, int v, const char *key)
 {
   g_return_val_if_fail (MMM_IS_STUDY_RESULT (self), NAN);
   g_return_val_if_fail (v >= 0 && v < self->run.n_variants, NAN);
-  const MmmCliStudyVariant *var = &self->run.variants[v];
+  const MmmStudyRunnerVariant *var = &self->run.variants[v];
   if (!var->ok)
     return NAN;
   int i = mmm_kpi_list_find (var->items, var->n_items, key);
@@ -106,7 +106,7 @@ mmm_study_result_find_item (MmmStudyResult *self, const char *key)
   g_return_val_if_fail (MMM_IS_STUDY_RESULT (self), NULL);
   for (int v = 0; v < self->run.n_variants; v++)
     {
-      const MmmCliStudyVariant *var = &self->run.variants[v];
+      const MmmStudyRunnerVariant *var = &self->run.variants[v];
       int i = var->ok ? mmm_kpi_list_find (var->items, var->n_items, key) : -1;
       if (i >= 0)
         return &var->items[i];
@@ -228,12 +228,12 @@ mmm_study_job_solve_grid (const MmmSolver *solver, const MmmSimulation *sim,
   return mmm_parallel_grid_run (solver, sim, options, (int)g_get_num_processors (), grid, error);
 }
 
-/* One variant into its slot, as cli-study-run.c does (without the plot runs:
+/* One variant into its slot, as mmm-study-run.c (src/adapt) does (without the plot runs:
  * the window plots KPIs only). */
 static void
 mmm_study_job_run_variant (MmmStudyResult *result, int v, GCancellable *cancellable)
 {
-  MmmCliStudyVariant *out = &result->run.variants[v];
+  MmmStudyRunnerVariant *out = &result->run.variants[v];
   MmmError error = { 0 };
   MmmSetup setup;
   MmmRunResult run;
@@ -259,8 +259,8 @@ mmm_study_job_run_variant (MmmStudyResult *result, int v, GCancellable *cancella
       status = mmm_sidecar_kpi_compute (&inputs, &sidecar, &error);
     }
   if (status == MMM_OK)
-    out->n_items = mmm_cli_study_kpi_items (&run, is_sidecar ? &sidecar : NULL, out->items,
-                                            MMM_CLI_STUDY_MAX_ITEMS);
+    out->n_items = mmm_study_runner_kpi_items (&run, is_sidecar ? &sidecar : NULL, out->items,
+                                               MMM_STUDY_RUNNER_MAX_ITEMS);
   out->ok = status == MMM_OK;
   if (!out->ok)
     mmm_error_format (&error, out->error, sizeof out->error);
@@ -308,9 +308,9 @@ mmm_study_job_start_async (MmmStudy *study, GCancellable *cancellable,
   result->run.sweep = &result->study.sweeps[0];
   result->run.sidecar = result->study.base.vehicle_type == MMM_VEHICLE_SIDECAR;
   result->run.n_variants = mmm_study_sweep_variants (&result->study.sweeps[0]);
-  result->run.variants = g_new0 (MmmCliStudyVariant, result->run.n_variants);
+  result->run.variants = g_new0 (MmmStudyRunnerVariant, result->run.n_variants);
   for (int v = 0; v < result->run.n_variants; v++)
-    result->run.variants[v].items = g_new0 (MmmKpiItem, MMM_CLI_STUDY_MAX_ITEMS);
+    result->run.variants[v].items = g_new0 (MmmKpiItem, MMM_STUDY_RUNNER_MAX_ITEMS);
 
   job->result = result;
   job->reporter = g_atomic_rc_box_new0 (MmmStudyJobReporter);

@@ -10,7 +10,7 @@
 
 #include <gio/gio.h>
 
-#include "cli-study.h"
+#include "mmm-study-runner.h"
 
 G_BEGIN_DECLS
 

@@ -69,7 +69,7 @@ mmm_study_plot_data_build (MmmStudyPlot *self, MmmStudyPlotData *d)
     return FALSE;
   const MmmStudySweep *sw = mmm_study_result_get_sweep (self->result);
   gboolean sidecar = mmm_study_result_get_sidecar (self->result);
-  d->n_keys = mmm_cli_study_kpi_resolve (self->kpi, sidecar, d->keys, &suggestion);
+  d->n_keys = mmm_study_runner_kpi_resolve (self->kpi, sidecar, d->keys, &suggestion);
   if (d->n_keys < 1)
     return FALSE;
   d->n0 = sw->parameters[0].n_values;

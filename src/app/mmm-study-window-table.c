@@ -24,8 +24,8 @@ mmm_study_window_table_fill (MmmStudyWindow *self)
       const char *suggestion = NULL;
       if (!gtk_toggle_button_get_active (self->kpi_checks[k]))
         continue;
-      int n
-          = mmm_cli_study_kpi_resolve (mmm_study_kpi_names ()[k].name, sidecar, keys, &suggestion);
+      int n = mmm_study_runner_kpi_resolve (mmm_study_kpi_names ()[k].name, sidecar, keys,
+                                            &suggestion);
       for (int i = 0; i < n; i++)
         {
           const char *heading = _ (mmm_study_kpi_names ()[k].heading);

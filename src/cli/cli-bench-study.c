@@ -6,7 +6,7 @@
 #include <time.h>
 
 #include "mmm-parallel.h"
-#include "cli-study.h"
+#include "mmm-study-runner.h"
 #include "mmm-cli.h"
 #include "mmm-data-path.h"
 
@@ -45,10 +45,10 @@ mmm_cli_bench_study (FILE *out)
       return 1;
     }
   int threads = mmm_parallel_online_cpus ();
-  MmmCliStudyResult result;
+  MmmStudyRunnerResult result;
   double start = mmm_cli_bench_study_now ();
   clock_t cpu_start = clock ();
-  int status = mmm_cli_study_run (study, &study->sweeps[0], threads, false, NULL, NULL, &result);
+  int status = mmm_study_runner_run (study, &study->sweeps[0], threads, false, NULL, NULL, &result);
   double seconds = mmm_cli_bench_study_now () - start;
   /* Processor time too: on a loaded machine the wall time says little. */
   double cpu = (double)(clock () - cpu_start) / CLOCKS_PER_SEC;
@@ -63,7 +63,7 @@ mmm_cli_bench_study (FILE *out)
            1e3 * seconds / (result.n_variants > 0 ? result.n_variants : 1), ok, cpu, cpu / threads,
            threads);
   if (status == 0)
-    mmm_cli_study_result_clear (&result);
+    mmm_study_runner_result_clear (&result);
   mmm_study_clear (study);
   free (study);
   return status != 0 || ok != MMM_CLI_BENCH_STUDY_VARIANTS;

@@ -55,7 +55,7 @@ mmm_cli_study_check_kpis (const MmmStudy *study)
     {
       char keys[2][64];
       const char *suggestion;
-      if (mmm_cli_study_kpi_resolve (study->kpis[k], sidecar, keys, &suggestion) > 0)
+      if (mmm_study_runner_kpi_resolve (study->kpis[k], sidecar, keys, &suggestion) > 0)
         continue;
       fprintf (stderr, "mmm-cli study: %s:%d: kpis: unknown KPI '%s'", study->file,
                study->kpi_lines[k], study->kpis[k]);
@@ -71,14 +71,14 @@ mmm_cli_study_check_kpis (const MmmStudy *study)
 
 /* The named KPIs of every variant, as a table on stdout. */
 static void
-mmm_cli_study_print (FILE *out, const MmmCliStudyResult *r)
+mmm_cli_study_print (FILE *out, const MmmStudyRunnerResult *r)
 {
   const MmmStudySweep *sw = r->sweep;
   fprintf (out, "%s%s%s: %d variants\n", r->study->name, sw->name[0] ? " / " : "", sw->name,
            r->n_variants);
   for (int v = 0; v < r->n_variants; v++)
     {
-      const MmmCliStudyVariant *var = &r->variants[v];
+      const MmmStudyRunnerVariant *var = &r->variants[v];
       fprintf (out, "  %-40s", var->run_name);
       if (!var->ok)
         {
@@ -89,7 +89,7 @@ mmm_cli_study_print (FILE *out, const MmmCliStudyResult *r)
         {
           char keys[2][64];
           const char *suggestion;
-          int n = mmm_cli_study_kpi_resolve (r->study->kpis[k], r->sidecar, keys, &suggestion);
+          int n = mmm_study_runner_kpi_resolve (r->study->kpis[k], r->sidecar, keys, &suggestion);
           for (int s = 0; s < n; s++)
             {
               int i = mmm_kpi_list_find (var->items, var->n_items, keys[s]);
@@ -114,9 +114,9 @@ mmm_cli_study_sweep (const MmmStudy *study, const MmmStudySweep *sweep, const ch
     snprintf (dir, sizeof dir, "%s", out_dir);
   if (mmm_cli_study_mkdir (dir) != 0)
     return 1;
-  MmmCliStudyResult result;
-  if (mmm_cli_study_run (study, sweep, n_threads, plots, show ? mmm_cli_study_progress_cb : NULL,
-                         (void *)sweep->name, &result)
+  MmmStudyRunnerResult result;
+  if (mmm_study_runner_run (study, sweep, n_threads, plots, show ? mmm_cli_study_progress_cb : NULL,
+                            (void *)sweep->name, &result)
       != 0)
     {
       fprintf (stderr, "mmm-cli study: out of memory\n");
@@ -134,7 +134,7 @@ mmm_cli_study_sweep (const MmmStudy *study, const MmmStudySweep *sweep, const ch
   char path[4200];
   snprintf (path, sizeof path, "%s/study.csv", dir);
   FILE *f = fopen (path, "w");
-  int written = f != NULL ? mmm_cli_study_write_csv (f, &result) : -1;
+  int written = f != NULL ? mmm_study_runner_write_csv (f, &result) : -1;
   if (f == NULL || fclose (f) != 0 || written != 0)
     {
       fprintf (stderr, "mmm-cli study: %s: cannot write\n", path);
@@ -142,9 +142,9 @@ mmm_cli_study_sweep (const MmmStudy *study, const MmmStudySweep *sweep, const ch
     }
   else
     printf ("wrote\n  %s\n", path);
-  if (plots && status == 0 && mmm_cli_study_write_plots (dir, &result, stdout) != 0)
+  if (plots && status == 0 && mmm_study_runner_write_plots (dir, &result, stdout) != 0)
     status = 1;
-  mmm_cli_study_result_clear (&result);
+  mmm_study_runner_result_clear (&result);
   return status;
 }
 

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli-study.h"
+#include "mmm-study-runner.h"
 #include "mmm-i18n.h"
 #include "mmm-screenshot.h"
 #include "mmm-setup-path.h"
@@ -115,7 +115,7 @@ test_grip_key (void)
   static char keys[2][64];
   const char *suggestion = NULL;
 
-  CHECK (mmm_cli_study_kpi_resolve ("grip_g", false, keys, &suggestion) == 1, "grip_g unknown");
+  CHECK (mmm_study_runner_kpi_resolve ("grip_g", false, keys, &suggestion) == 1, "grip_g unknown");
   return keys[0];
 }
 

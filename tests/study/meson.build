@@ -3,6 +3,6 @@
 # variant runner against single runs.
 foreach t : ['study-path', 'study-springs', 'study-auto-range', 'study-run']
   test(t, executable('test-' + t, 'test-' + t + '.c',
-      dependencies: [mmm_cli_study_dep, mmm_core_dep], include_directories: mmm_test_inc),
+      dependencies: [mmm_study_runner_dep, mmm_core_dep], include_directories: mmm_test_inc),
     env: mmm_test_env, suite: 'unit', timeout: 300)
 endforeach

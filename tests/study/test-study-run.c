@@ -1,10 +1,10 @@
-/* Running a study (cli-study.h): a variant's KPIs are exactly those of the
+/* Running a study (mmm-study-runner.h): a variant's KPIs are exactly those of the
  * same values run on their own (as `mmm-cli run` does), whatever the thread
  * count; a 45 % front roll share really runs at 45 %; study.csv has one row
  * per variant with the right values; KPI names resolve or are suggested. */
 #include <math.h>
 
-#include "cli-study.h"
+#include "mmm-study-runner.h"
 #include "mmm-run.h"
 #include "mmm-setup-yaml.h"
 #include "test-study-common.h"
@@ -26,9 +26,9 @@ test_same_as_single_runs (const char *fsae_path)
   MMM_CHECK_MSG (status == MMM_OK, "%s", mmm_error_format (&error, buf, sizeof buf));
   if (status != MMM_OK)
     return;
-  MmmCliStudyResult serial, parallel;
-  MMM_CHECK (mmm_cli_study_run (study, &study->sweeps[0], 1, false, NULL, NULL, &serial) == 0);
-  MMM_CHECK (mmm_cli_study_run (study, &study->sweeps[0], 3, true, NULL, NULL, &parallel) == 0);
+  MmmStudyRunnerResult serial, parallel;
+  MMM_CHECK (mmm_study_runner_run (study, &study->sweeps[0], 1, false, NULL, NULL, &serial) == 0);
+  MMM_CHECK (mmm_study_runner_run (study, &study->sweeps[0], 3, true, NULL, NULL, &parallel) == 0);
   MMM_CHECK (serial.n_variants == 4 && parallel.n_variants == 4);
 
   /* Variant 2 (share 50, 40 km/h) by hand: the setup file with those values,
@@ -50,7 +50,7 @@ test_same_as_single_runs (const char *fsae_path)
   int n = mmm_kpi_list (&single.kpis, items, MMM_KPI_LIST_MAX);
   for (int r = 0; r < 2; r++)
     {
-      const MmmCliStudyVariant *v = &(r ? parallel : serial).variants[2];
+      const MmmStudyRunnerVariant *v = &(r ? parallel : serial).variants[2];
       MMM_CHECK_MSG (v->ok, "%s", v->error);
       MMM_CHECK (v->n_items == n);
       int differ = 0;
@@ -67,7 +67,7 @@ test_same_as_single_runs (const char *fsae_path)
 
   /* study.csv: a header and four rows of as many fields. */
   FILE *f = tmpfile ();
-  MMM_CHECK (mmm_cli_study_write_csv (f, &parallel) == 0);
+  MMM_CHECK (mmm_study_runner_write_csv (f, &parallel) == 0);
   rewind (f);
   char line[65536];
   int rows = 0, header_fields = 0;
@@ -97,8 +97,8 @@ test_same_as_single_runs (const char *fsae_path)
   mmm_run_result_clear (&single);
   mmm_setup_clear (&setup);
   free (c), free (b), free (a), free (file);
-  mmm_cli_study_result_clear (&serial);
-  mmm_cli_study_result_clear (&parallel);
+  mmm_study_runner_result_clear (&serial);
+  mmm_study_runner_result_clear (&parallel);
   mmm_study_clear (study);
   free (study);
 }
@@ -108,18 +108,18 @@ test_kpi_names (void)
 {
   char keys[2][64];
   const char *suggestion;
-  MMM_CHECK (mmm_cli_study_kpi_resolve ("grip_g", false, keys, &suggestion) == 1);
+  MMM_CHECK (mmm_study_runner_kpi_resolve ("grip_g", false, keys, &suggestion) == 1);
   MMM_CHECK (strcmp (keys[0], "limit.grip_g") == 0);
-  MMM_CHECK (mmm_cli_study_kpi_resolve ("limit.balance_nm", false, keys, &suggestion) == 1);
-  MMM_CHECK (mmm_cli_study_kpi_resolve ("grip_g", true, keys, &suggestion) == 2);
+  MMM_CHECK (mmm_study_runner_kpi_resolve ("limit.balance_nm", false, keys, &suggestion) == 1);
+  MMM_CHECK (mmm_study_runner_kpi_resolve ("grip_g", true, keys, &suggestion) == 2);
   MMM_CHECK (strcmp (keys[0], "left.limit.grip_g") == 0
              && strcmp (keys[1], "right.limit.grip_g") == 0);
-  MMM_CHECK (mmm_cli_study_kpi_resolve ("right.balance_nm", true, keys, &suggestion) == 1);
+  MMM_CHECK (mmm_study_runner_kpi_resolve ("right.balance_nm", true, keys, &suggestion) == 1);
   MMM_CHECK (strcmp (keys[0], "right.limit.balance_nm") == 0);
-  MMM_CHECK (mmm_cli_study_kpi_resolve ("gripp_g", false, keys, &suggestion) == 0);
+  MMM_CHECK (mmm_study_runner_kpi_resolve ("gripp_g", false, keys, &suggestion) == 0);
   MMM_CHECK (suggestion != NULL && strcmp (suggestion, "grip_g") == 0);
-  for (const char *const *a = mmm_cli_study_kpi_aliases (); *a != NULL; a += 2)
-    MMM_CHECK_MSG (mmm_cli_study_kpi_resolve (a[0], false, keys, &suggestion) == 1, "%s", a[0]);
+  for (const char *const *a = mmm_study_runner_kpi_aliases (); *a != NULL; a += 2)
+    MMM_CHECK_MSG (mmm_study_runner_kpi_resolve (a[0], false, keys, &suggestion) == 1, "%s", a[0]);
 }
 
 int

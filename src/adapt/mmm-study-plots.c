@@ -1,4 +1,4 @@
-/* The plots of a study (cli-study.h): each named KPI against the first
+/* The plots of a study (mmm-study-runner.h): each named KPI against the first
  * parameter (a line per value of the second, and per side of a sidecar), a
  * heat map per KPI for two parameters, and the variants' stability-index and
  * N–Ay diagrams overlaid. */
@@ -6,17 +6,18 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli-study.h"
+#include "mmm-study-runner.h"
 #include "mmm-plot-heatmap.h"
 
-#define MMM_CLI_STUDY_PLOT_WIDTH 1280
-#define MMM_CLI_STUDY_PLOT_HEIGHT 800
+#define MMM_STUDY_RUNNER_PLOT_WIDTH 1280
+#define MMM_STUDY_RUNNER_PLOT_HEIGHT 800
 
 /* The value of key in variant v, NaN when it is missing or unavailable. */
 static double
-mmm_cli_study_value (const MmmCliStudyResult *r, int v, const char *key, const MmmKpiItem **item)
+mmm_study_runner_value (const MmmStudyRunnerResult *r, int v, const char *key,
+                        const MmmKpiItem **item)
 {
-  const MmmCliStudyVariant *var = &r->variants[v];
+  const MmmStudyRunnerVariant *var = &r->variants[v];
   if (!var->ok)
     return NAN;
   int i = mmm_kpi_list_find (var->items, var->n_items, key);
@@ -28,7 +29,7 @@ mmm_cli_study_value (const MmmCliStudyResult *r, int v, const char *key, const M
 }
 
 static int
-mmm_cli_study_fail (const char *path, const MmmError *error)
+mmm_study_runner_fail (const char *path, const MmmError *error)
 {
   char buf[2048];
   fprintf (stderr, "mmm-cli study: %s: %s\n", path, mmm_error_format (error, buf, sizeof buf));
@@ -37,8 +38,8 @@ mmm_cli_study_fail (const char *path, const MmmError *error)
 
 /* One KPI (keys: one, or a sidecar's two sides) against the first parameter. */
 static int
-mmm_cli_study_plot_kpi (const char *dir, const MmmCliStudyResult *r, const char *name,
-                        char keys[2][64], int n_keys, const MmmPlotStyle *style, FILE *out)
+mmm_study_runner_plot_kpi (const char *dir, const MmmStudyRunnerResult *r, const char *name,
+                           char keys[2][64], int n_keys, const MmmPlotStyle *style, FILE *out)
 {
   const MmmStudySweep *sw = r->sweep;
   const MmmStudyParameter *p0 = &sw->parameters[0];
@@ -62,7 +63,7 @@ mmm_cli_study_plot_kpi (const char *dir, const MmmCliStudyResult *r, const char 
       {
         int s = j * n_keys + k;
         for (int i = 0; i < n0; i++)
-          y[s * n0 + i] = mmm_cli_study_value (r, i * n1 + j, keys[k], item ? NULL : &item);
+          y[s * n0 + i] = mmm_study_runner_value (r, i * n1 + j, keys[k], item ? NULL : &item);
         if (sw->n_parameters > 1)
           snprintf (labels[s], sizeof labels[s], "%.60s %s %g%s%s", sw->parameters[1].label,
                     sw->parameters[1].offset ? "+" : "=", sw->parameters[1].values[j],
@@ -87,10 +88,10 @@ mmm_cli_study_plot_kpi (const char *dir, const MmmCliStudyResult *r, const char 
   MmmError error;
   mmm_error_clear (&error);
   int status = 0;
-  if (mmm_plot_export (&src, MMM_PLOT_FORMAT_PNG, path, MMM_CLI_STUDY_PLOT_WIDTH,
-                       MMM_CLI_STUDY_PLOT_HEIGHT, &error)
+  if (mmm_plot_export (&src, MMM_PLOT_FORMAT_PNG, path, MMM_STUDY_RUNNER_PLOT_WIDTH,
+                       MMM_STUDY_RUNNER_PLOT_HEIGHT, &error)
       != MMM_OK)
-    status = mmm_cli_study_fail (path, &error);
+    status = mmm_study_runner_fail (path, &error);
   else if (out != NULL)
     fprintf (out, "  %s\n", path);
 
@@ -101,7 +102,7 @@ mmm_cli_study_plot_kpi (const char *dir, const MmmCliStudyResult *r, const char 
       if (cells == NULL)
         break;
       for (int v = 0; v < n0 * n1; v++)
-        cells[v] = mmm_cli_study_value (r, v, keys[k], NULL);
+        cells[v] = mmm_study_runner_value (r, v, keys[k], NULL);
       char htitle[300];
       snprintf (htitle, sizeof htitle, "%s%s", title,
                 n_keys > 1 ? (k == 0 ? " (left turns)" : " (right turns)") : "");
@@ -111,10 +112,10 @@ mmm_cli_study_plot_kpi (const char *dir, const MmmCliStudyResult *r, const char 
       };
       snprintf (path, sizeof path, "%s/heatmap_%s%s.png", dir, name,
                 n_keys > 1 ? (k == 0 ? "_left" : "_right") : "");
-      if (mmm_plot_heatmap_export_png (&map, style, path, MMM_CLI_STUDY_PLOT_WIDTH,
-                                       MMM_CLI_STUDY_PLOT_HEIGHT, &error)
+      if (mmm_plot_heatmap_export_png (&map, style, path, MMM_STUDY_RUNNER_PLOT_WIDTH,
+                                       MMM_STUDY_RUNNER_PLOT_HEIGHT, &error)
           != MMM_OK)
-        status = mmm_cli_study_fail (path, &error);
+        status = mmm_study_runner_fail (path, &error);
       else if (out != NULL)
         fprintf (out, "  %s\n", path);
       free (cells);
@@ -125,8 +126,8 @@ mmm_cli_study_plot_kpi (const char *dir, const MmmCliStudyResult *r, const char 
 
 /* The stability index and the N–Ay diagram of every variant that ran. */
 static int
-mmm_cli_study_plot_overlays (const char *dir, const MmmCliStudyResult *r, const MmmPlotStyle *style,
-                             FILE *out)
+mmm_study_runner_plot_overlays (const char *dir, const MmmStudyRunnerResult *r,
+                                const MmmPlotStyle *style, FILE *out)
 {
   MmmPlotRun *runs = calloc ((size_t)r->n_variants, sizeof *runs);
   if (runs == NULL)
@@ -162,10 +163,10 @@ mmm_cli_study_plot_overlays (const char *dir, const MmmCliStudyResult *r, const 
       snprintf (path, sizeof path, "%s/%s.png", dir, plots[p].stem);
       MmmError error;
       mmm_error_clear (&error);
-      if (mmm_plot_export (&src, MMM_PLOT_FORMAT_PNG, path, MMM_CLI_STUDY_PLOT_WIDTH,
-                           MMM_CLI_STUDY_PLOT_HEIGHT, &error)
+      if (mmm_plot_export (&src, MMM_PLOT_FORMAT_PNG, path, MMM_STUDY_RUNNER_PLOT_WIDTH,
+                           MMM_STUDY_RUNNER_PLOT_HEIGHT, &error)
           != MMM_OK)
-        status = mmm_cli_study_fail (path, &error);
+        status = mmm_study_runner_fail (path, &error);
       else if (out != NULL)
         fprintf (out, "  %s\n", path);
     }
@@ -175,7 +176,7 @@ mmm_cli_study_plot_overlays (const char *dir, const MmmCliStudyResult *r, const 
 }
 
 int
-mmm_cli_study_write_plots (const char *dir, const MmmCliStudyResult *r, FILE *out)
+mmm_study_runner_write_plots (const char *dir, const MmmStudyRunnerResult *r, FILE *out)
 {
   MmmPlotStyle style;
   mmm_plot_style_init (&style); /* scale 1 is the look of a 1280 x 800 page */
@@ -183,10 +184,10 @@ mmm_cli_study_write_plots (const char *dir, const MmmCliStudyResult *r, FILE *ou
     {
       char keys[2][64];
       const char *suggestion;
-      int n_keys = mmm_cli_study_kpi_resolve (r->study->kpis[k], r->sidecar, keys, &suggestion);
+      int n_keys = mmm_study_runner_kpi_resolve (r->study->kpis[k], r->sidecar, keys, &suggestion);
       if (n_keys > 0
-          && mmm_cli_study_plot_kpi (dir, r, r->study->kpis[k], keys, n_keys, &style, out) != 0)
+          && mmm_study_runner_plot_kpi (dir, r, r->study->kpis[k], keys, n_keys, &style, out) != 0)
         return -1;
     }
-  return mmm_cli_study_plot_overlays (dir, r, &style, out);
+  return mmm_study_runner_plot_overlays (dir, r, &style, out);
 }

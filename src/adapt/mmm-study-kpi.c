@@ -1,14 +1,14 @@
-/* The KPI columns of a study (cli-study.h): the KPI list of mmm-kpi-list.h,
+/* The KPI columns of a study (mmm-study-runner.h): the KPI list of mmm-kpi-list.h,
  * both sides of a sidecar, and the short names a study's `kpis:` may use. */
 #include <stdio.h>
 #include <string.h>
 
-#include "cli-study.h"
+#include "mmm-study-runner.h"
 #include "mmm-edit-distance.h"
 #include "mmm-setup-path.h"
 
 /* Short names for the KPIs plotted most, each a key of mmm_kpi_list. */
-static const char *const mmm_cli_study_aliases[] = {
+static const char *const mmm_study_runner_aliases[] = {
   "grip_g",
   "limit.grip_g",
   "balance_nm",
@@ -61,14 +61,14 @@ static const char *const mmm_cli_study_aliases[] = {
 };
 
 const char *const *
-mmm_cli_study_kpi_aliases (void)
+mmm_study_runner_kpi_aliases (void)
 {
-  return mmm_cli_study_aliases;
+  return mmm_study_runner_aliases;
 }
 
 int
-mmm_cli_study_kpi_items (const MmmRunResult *run, const MmmSidecarKpis *sidecar, MmmKpiItem *items,
-                         int max)
+mmm_study_runner_kpi_items (const MmmRunResult *run, const MmmSidecarKpis *sidecar,
+                            MmmKpiItem *items, int max)
 {
   if (sidecar == NULL)
     return mmm_kpi_list (&run->kpis, items, max);
@@ -77,7 +77,7 @@ mmm_cli_study_kpi_items (const MmmRunResult *run, const MmmSidecarKpis *sidecar,
 
 /* A sidecar's extras: keys without a side. */
 static bool
-mmm_cli_study_kpi_extra (const char *key)
+mmm_study_runner_kpi_extra (const char *key)
 {
   return strncmp (key, "left_right_grip_ratio.", 22) == 0
          || strncmp (key, "straight_line_trim.", 19) == 0 || strncmp (key, "tip_limit.", 10) == 0;
@@ -85,9 +85,9 @@ mmm_cli_study_kpi_extra (const char *key)
 
 /* Whether key is one of the list's (a car's run, or a sidecar's extras). */
 static bool
-mmm_cli_study_kpi_known (const char *key)
+mmm_study_runner_kpi_known (const char *key)
 {
-  if (mmm_cli_study_kpi_extra (key))
+  if (mmm_study_runner_kpi_extra (key))
     {
       static const MmmSidecarKpis empty_sidecar;
       MmmKpiItem items[MMM_KPI_LIST_SIDECAR_MAX];
@@ -103,12 +103,12 @@ mmm_cli_study_kpi_known (const char *key)
 }
 
 int
-mmm_cli_study_kpi_resolve (const char *name, bool sidecar, char keys[2][64],
-                           const char **suggestion)
+mmm_study_runner_kpi_resolve (const char *name, bool sidecar, char keys[2][64],
+                              const char **suggestion)
 {
   *suggestion = NULL;
   const char *key = name;
-  for (const char *const *a = mmm_cli_study_aliases; *a != NULL; a += 2)
+  for (const char *const *a = mmm_study_runner_aliases; *a != NULL; a += 2)
     if (strcmp (a[0], name) == 0)
       key = a[1];
   /* "left.grip_g" / "right.limit.ay_g" pick one side of a sidecar. */
@@ -118,13 +118,13 @@ mmm_cli_study_kpi_resolve (const char *name, bool sidecar, char keys[2][64],
       side = name[0] == 'l' ? "left" : "right";
       const char *rest = name + strlen (side) + 1;
       key = rest;
-      for (const char *const *a = mmm_cli_study_aliases; *a != NULL; a += 2)
+      for (const char *const *a = mmm_study_runner_aliases; *a != NULL; a += 2)
         if (strcmp (a[0], rest) == 0)
           key = a[1];
     }
-  if (mmm_cli_study_kpi_known (key))
+  if (mmm_study_runner_kpi_known (key))
     {
-      bool extra = mmm_cli_study_kpi_extra (key);
+      bool extra = mmm_study_runner_kpi_extra (key);
       if (!sidecar || extra)
         {
           snprintf (keys[0], 64, "%s", key);
@@ -140,7 +140,7 @@ mmm_cli_study_kpi_resolve (const char *name, bool sidecar, char keys[2][64],
       return 2;
     }
   size_t best = (size_t)-1;
-  for (const char *const *a = mmm_cli_study_aliases; *a != NULL; a += 2)
+  for (const char *const *a = mmm_study_runner_aliases; *a != NULL; a += 2)
     for (int i = 0; i < 2; i++)
       {
         size_t d = mmm_edit_distance (name, a[i]);

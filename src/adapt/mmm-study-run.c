@@ -1,4 +1,4 @@
-/* The variants of a study on a pool of threads (cli-study.h).
+/* The variants of a study on a pool of threads (mmm-study-runner.h).
  *
  * Workers take variant numbers from an atomic counter; each variant runs the
  * whole one-setup pipeline (mmm_run_setup, serial grid) on its worker and
@@ -10,23 +10,23 @@
 #include <string.h>
 
 #include "mmm-parallel.h"
-#include "cli-study.h"
+#include "mmm-study-runner.h"
 #include "mmm-adapt-plot.h"
 
 typedef struct
 {
-  MmmCliStudyResult *result;
+  MmmStudyRunnerResult *result;
   bool keep_runs;
   atomic_int next;
   pthread_mutex_t lock;
   pthread_cond_t wake;
   int done;
   int running;
-} MmmCliStudyPool;
+} MmmStudyRunnerPool;
 
 /* "share_pct = 45, speed_kph = 80": the parameters' last path parts. */
 static void
-mmm_cli_study_variant_name (const MmmStudySweep *sweep, int v, char *buf, size_t size)
+mmm_study_runner_variant_name (const MmmStudySweep *sweep, int v, char *buf, size_t size)
 {
   size_t used = 0;
   buf[0] = '\0';
@@ -43,16 +43,16 @@ mmm_cli_study_variant_name (const MmmStudySweep *sweep, int v, char *buf, size_t
 }
 
 static void
-mmm_cli_study_run_one (MmmCliStudyPool *pool, int v)
+mmm_study_runner_run_one (MmmStudyRunnerPool *pool, int v)
 {
-  MmmCliStudyResult *result = pool->result;
-  MmmCliStudyVariant *out = &result->variants[v];
+  MmmStudyRunnerResult *result = pool->result;
+  MmmStudyRunnerVariant *out = &result->variants[v];
   MmmError error;
   mmm_error_clear (&error);
   MmmSetup setup;
   MmmRunResult run;
   memset (&run, 0, sizeof run);
-  mmm_cli_study_variant_name (result->sweep, v, out->run_name, sizeof out->run_name);
+  mmm_study_runner_variant_name (result->sweep, v, out->run_name, sizeof out->run_name);
   MmmStatus status = mmm_study_variant_setup (result->study, result->sweep, v, &setup, &error);
   if (status == MMM_OK)
     {
@@ -63,8 +63,8 @@ mmm_cli_study_run_one (MmmCliStudyPool *pool, int v)
   bool is_sidecar = status == MMM_OK && run.is_sidecar;
   if (status == MMM_OK)
     {
-      out->n_items = mmm_cli_study_kpi_items (&run, is_sidecar ? &run.sidecar : NULL, out->items,
-                                              MMM_CLI_STUDY_MAX_ITEMS);
+      out->n_items = mmm_study_runner_kpi_items (&run, is_sidecar ? &run.sidecar : NULL, out->items,
+                                                 MMM_STUDY_RUNNER_MAX_ITEMS);
       if (pool->keep_runs)
         status = mmm_plot_run_from_results (run.grid, run.line, &run.kpis, out->run_name,
                                             run.setup.name, &out->run, &error);
@@ -76,15 +76,15 @@ mmm_cli_study_run_one (MmmCliStudyPool *pool, int v)
 }
 
 static void *
-mmm_cli_study_worker (void *data)
+mmm_study_runner_worker (void *data)
 {
-  MmmCliStudyPool *pool = data;
+  MmmStudyRunnerPool *pool = data;
   for (;;)
     {
       int v = atomic_fetch_add (&pool->next, 1);
       if (v >= pool->result->n_variants)
         break;
-      mmm_cli_study_run_one (pool, v);
+      mmm_study_runner_run_one (pool, v);
       pthread_mutex_lock (&pool->lock);
       pool->done++;
       pthread_cond_signal (&pool->wake);
@@ -98,8 +98,9 @@ mmm_cli_study_worker (void *data)
 }
 
 int
-mmm_cli_study_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_threads, bool keep_runs,
-                   MmmCliStudyProgressFunc progress, void *progress_data, MmmCliStudyResult *result)
+mmm_study_runner_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_threads,
+                      bool keep_runs, MmmStudyRunnerProgressFunc progress, void *progress_data,
+                      MmmStudyRunnerResult *result)
 {
   memset (result, 0, sizeof *result);
   result->study = study;
@@ -111,15 +112,15 @@ mmm_cli_study_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_thre
     return -1;
   for (int v = 0; v < result->n_variants; v++)
     {
-      result->variants[v].items = calloc (MMM_CLI_STUDY_MAX_ITEMS, sizeof (MmmKpiItem));
+      result->variants[v].items = calloc (MMM_STUDY_RUNNER_MAX_ITEMS, sizeof (MmmKpiItem));
       if (result->variants[v].items == NULL)
         {
-          mmm_cli_study_result_clear (result);
+          mmm_study_runner_result_clear (result);
           return -1;
         }
     }
 
-  MmmCliStudyPool pool = { .result = result, .keep_runs = keep_runs };
+  MmmStudyRunnerPool pool = { .result = result, .keep_runs = keep_runs };
   atomic_init (&pool.next, 0);
   pthread_mutex_init (&pool.lock, NULL);
   pthread_cond_init (&pool.wake, NULL);
@@ -131,13 +132,13 @@ mmm_cli_study_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_thre
   int started = 0;
   pthread_mutex_lock (&pool.lock);
   for (int t = 0; t < n_threads && n_threads > 1; t++)
-    if (pthread_create (&threads[started], NULL, mmm_cli_study_worker, &pool) == 0)
+    if (pthread_create (&threads[started], NULL, mmm_study_runner_worker, &pool) == 0)
       started++, pool.running++;
   pthread_mutex_unlock (&pool.lock);
   if (started == 0)
     for (int v = 0; v < result->n_variants; v++)
       {
-        mmm_cli_study_run_one (&pool, v);
+        mmm_study_runner_run_one (&pool, v);
         if (progress != NULL)
           progress (v + 1, result->n_variants, progress_data);
       }
@@ -168,7 +169,7 @@ mmm_cli_study_run (const MmmStudy *study, const MmmStudySweep *sweep, int n_thre
 }
 
 void
-mmm_cli_study_result_clear (MmmCliStudyResult *result)
+mmm_study_runner_result_clear (MmmStudyRunnerResult *result)
 {
   for (int v = 0; v < result->n_variants && result->variants != NULL; v++)
     {
