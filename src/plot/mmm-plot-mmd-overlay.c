@@ -222,6 +222,31 @@ mmm_plot_mmd_place_labels (MmmPlotCanvas *c, const MmmPlotView *v, MmmPlotMmdLay
     }
 }
 
+/* A line family's legend text: its name, then (unless terse) its range and
+ * the step of the bold lines, e.g. "iso-δ (steer), −80° … 80°, bold every 20°". */
+static void
+mmm_plot_mmd_family_text (const MmmPlotStrings *t, const char *family, double first, double last,
+                          int count, bool terse, char *buf, size_t size)
+{
+  if (terse)
+    {
+      snprintf (buf, size, "%s", family);
+      return;
+    }
+  char lo[32], hi[32];
+  mmm_plot_format_tick (first, 0.1, lo, sizeof lo);
+  mmm_plot_format_tick (last, 0.1, hi, sizeof hi);
+  double major = mmm_plot_mmd_major_step (first, last, count);
+  char every[128] = "";
+  if (major > 0.0)
+    {
+      char step[32];
+      mmm_plot_format_tick (major, major, step, sizeof step);
+      snprintf (every, sizeof every, ", %s %s°", t->legend_bold_every, step);
+    }
+  snprintf (buf, size, "%s, %s° … %s°%s", family, lo, hi, every);
+}
+
 /* The legend's items (texts in texts), terse: the line families only. Returns their number. */
 static int
 mmm_plot_mmd_legend_items (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmPlotView *v,
@@ -240,26 +265,11 @@ mmm_plot_mmd_legend_items (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmP
   double w = c->style->iso_line_pt;
   if (gradient)
     {
-      char lo[32], hi[32];
       if (c->style->show_iso_delta && run0->n_delta > 0)
         {
-          mmm_plot_format_tick (mmm_plot_run_delta (run0, 0), 0.1, lo, sizeof lo);
-          mmm_plot_format_tick (mmm_plot_run_delta (run0, run0->n_delta - 1), 0.1, hi, sizeof hi);
-          double major = mmm_plot_mmd_major_step (mmm_plot_run_delta (run0, 0),
-                                                  mmm_plot_run_delta (run0, run0->n_delta - 1),
-                                                  run0->n_delta);
-          char every[128] = "";
-          if (major > 0.0)
-            {
-              char step[32];
-              mmm_plot_format_tick (major, major, step, sizeof step);
-              snprintf (every, sizeof every, ", %s %s°", t->legend_bold_every, step);
-            }
-          if (terse)
-            snprintf (texts[n], sizeof texts[n], "%s", t->legend_iso_delta);
-          else
-            snprintf (texts[n], sizeof texts[n], "%s, %s° … %s°%s", t->legend_iso_delta, lo, hi,
-                      every);
+          mmm_plot_mmd_family_text (t, t->legend_iso_delta, mmm_plot_run_delta (run0, 0),
+                                    mmm_plot_run_delta (run0, run0->n_delta - 1), run0->n_delta,
+                                    terse, texts[n], sizeof texts[n]);
           items[n] = (MmmPlotLegendItem){
             MMM_PLOT_SWATCH_GRADIENT_DELTA, texts[n], { 0, 0, 0 }, 0, w, 1, 0
           };
@@ -267,23 +277,9 @@ mmm_plot_mmd_legend_items (MmmPlotCanvas *c, const MmmPlotDiagram *d, const MmmP
         }
       if (c->style->show_iso_beta && run0->n_beta > 0)
         {
-          mmm_plot_format_tick (mmm_plot_run_beta (run0, 0), 0.1, lo, sizeof lo);
-          mmm_plot_format_tick (mmm_plot_run_beta (run0, run0->n_beta - 1), 0.1, hi, sizeof hi);
-          double major
-              = mmm_plot_mmd_major_step (mmm_plot_run_beta (run0, 0),
-                                         mmm_plot_run_beta (run0, run0->n_beta - 1), run0->n_beta);
-          char every[128] = "";
-          if (major > 0.0)
-            {
-              char step[32];
-              mmm_plot_format_tick (major, major, step, sizeof step);
-              snprintf (every, sizeof every, ", %s %s°", t->legend_bold_every, step);
-            }
-          if (terse)
-            snprintf (texts[n], sizeof texts[n], "%s", t->legend_iso_beta);
-          else
-            snprintf (texts[n], sizeof texts[n], "%s, %s° … %s°%s", t->legend_iso_beta, lo, hi,
-                      every);
+          mmm_plot_mmd_family_text (t, t->legend_iso_beta, mmm_plot_run_beta (run0, 0),
+                                    mmm_plot_run_beta (run0, run0->n_beta - 1), run0->n_beta, terse,
+                                    texts[n], sizeof texts[n]);
           items[n] = (MmmPlotLegendItem){
             MMM_PLOT_SWATCH_GRADIENT_BETA, texts[n], { 0, 0, 0 }, 0, w, 1, 0
           };
