@@ -126,6 +126,30 @@ mmm_cli_tyre_close_out (FILE *out, const char *path)
 
 /* ---- tyre info ---------------------------------------------------------- */
 
+/* The arguments eval and curve share: --limits, --mirror and the .tir file.
+ * Returns 1 when a was one of them; 0 with *status set for bad usage. */
+static int
+mmm_cli_tyre_common_arg (const char *a, MmmMf61Options *options, const char **tir, int *status)
+{
+  if (strcmp (a, "--limits") == 0)
+    options->use_limits = true;
+  else if (strcmp (a, "--mirror") == 0)
+    options->mirror = true;
+  else if (a[0] == '-' && a[1] != '\0')
+    {
+      *status = mmm_cli_tyre_bad_usage ("unknown option", a);
+      return 0;
+    }
+  else if (*tir == NULL)
+    *tir = a;
+  else
+    {
+      *status = mmm_cli_tyre_bad_usage ("unexpected argument", a);
+      return 0;
+    }
+  return 1;
+}
+
 static int
 mmm_cli_tyre_info (int argc, char **argv)
 {
@@ -251,6 +275,7 @@ static int
 mmm_cli_tyre_eval (int argc, char **argv)
 {
   const char *tir = NULL, *in_path = NULL, *out_path = NULL;
+  int usage_status = 0;
   MmmMf61Options options = { false, false };
   for (int i = 1; i < argc; i++)
     {
@@ -269,16 +294,8 @@ mmm_cli_tyre_eval (int argc, char **argv)
           else
             out_path = argv[++i];
         }
-      else if (strcmp (a, "--limits") == 0)
-        options.use_limits = true;
-      else if (strcmp (a, "--mirror") == 0)
-        options.mirror = true;
-      else if (a[0] == '-' && a[1] != '\0')
-        return mmm_cli_tyre_bad_usage ("unknown option", a);
-      else if (tir == NULL)
-        tir = a;
-      else
-        return mmm_cli_tyre_bad_usage ("unexpected argument", a);
+      else if (!mmm_cli_tyre_common_arg (a, &options, &tir, &usage_status))
+        return usage_status;
     }
   if (tir == NULL)
     return mmm_cli_tyre_bad_usage ("eval needs a .tir file", NULL);
@@ -436,6 +453,7 @@ static int
 mmm_cli_tyre_curve (int argc, char **argv)
 {
   const char *tir = NULL, *out_path = NULL, *fz_list = NULL, *plot_path = NULL;
+  int usage_status = 0;
   int plot_width = MMM_CLI_PLOT_WIDTH, plot_height = MMM_CLI_PLOT_HEIGHT;
   double camber_deg = 0, pressure_kpa = 0;
   int have_pressure = 0;
@@ -481,16 +499,8 @@ mmm_cli_tyre_curve (int argc, char **argv)
                                            argv[i]);
           have_pressure = 1;
         }
-      else if (strcmp (a, "--limits") == 0)
-        options.use_limits = true;
-      else if (strcmp (a, "--mirror") == 0)
-        options.mirror = true;
-      else if (a[0] == '-' && a[1] != '\0')
-        return mmm_cli_tyre_bad_usage ("unknown option", a);
-      else if (tir == NULL)
-        tir = a;
-      else
-        return mmm_cli_tyre_bad_usage ("unexpected argument", a);
+      else if (!mmm_cli_tyre_common_arg (a, &options, &tir, &usage_status))
+        return usage_status;
     }
   if (tir == NULL)
     return mmm_cli_tyre_bad_usage ("curve needs a .tir file", NULL);
